@@ -9,6 +9,7 @@ gearsim_module(sim
   drivetrain_model.cpp
   simulate.cpp
   modes.cpp
+  power_law.cpp
   simulation_spec.cpp
 )
 target_link_libraries(gearsim_sim PUBLIC gearsim::common Eigen3::Eigen)
