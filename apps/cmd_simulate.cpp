@@ -96,8 +96,10 @@ CommandBody RegisterSimulate(CLI::App& cmd) {
   o->duration = cmd.add_option("--duration-s", o->duration_s, "Recorded duration [s]");
   o->settle = cmd.add_option("--settle-s", o->settle_s, "Discarded start-up before the record [s]");
   o->fs = cmd.add_option("--fs", o->fs_hz, "Output sample rate [Hz] (default 78125)");
-  o->integ = cmd.add_option("--integrator", o->integrator, "CVODE method: adams or bdf")
-                 ->check(CLI::IsMember({"adams", "bdf"}));
+  o->integ = cmd.add_option("--integrator", o->integrator,
+                            "rk4 (fixed step on the output grid), or CVODE adams / bdf "
+                            "(error-controlled by rtol, atol_um)")
+                 ->check(CLI::IsMember({"rk4", "adams", "bdf"}));
   cmd.add_option("-o,--output", o->output, "Write the record to this HDF5 file (atomically)");
   cmd.add_option("--faults", o->faults_file,
                  "Fault list (schema gearsim.faults/1, docs/faults.md); overrides the file's")
@@ -141,7 +143,9 @@ CommandBody RegisterSimulate(CLI::App& cmd) {
     if (o->settle->count()) spec.settle_s = o->settle_s;
     if (o->fs->count()) spec.sample_rate_hz = o->fs_hz;
     if (o->integ->count()) {
-      spec.integrator = o->integrator == "bdf" ? sim::Integrator::kBdf : sim::Integrator::kAdams;
+      spec.integrator = o->integrator == "bdf"     ? sim::Integrator::kBdf
+                        : o->integrator == "rk4" ? sim::Integrator::kRk4
+                                                 : sim::Integrator::kAdams;
     }
     sim::Validate(spec);
     datasets::CheckSimulation(spec, run.gearbox);
@@ -157,7 +161,7 @@ CommandBody RegisterSimulate(CLI::App& cmd) {
     // chunks of about 1 % of the record (at least 1024 samples): bounded memory, live progress
     sim::SimulateOptions so = sim::ToSimulateOptions(spec);
     const double total = std::round(spec.duration_s * spec.sample_rate_hz);
-    so.chunk_samples = static_cast<int>(std::clamp(total / 100.0, 1024.0, 65536.0));
+    so.chunk_samples = static_cast<int>(std::clamp(total / 100.0, 1024.0, 8192.0));
     std::optional<datasets::RecordWriter> writer;
     if (!o->output.empty()) writer.emplace(o->output);
     datasets::ChannelStatsAccumulator stats;

@@ -63,14 +63,16 @@ void Run(benchmark::State& state, const sim::Model& model, double duration_s, do
   state.counters["rhs_evals"] = static_cast<double>(stats.rhs_evals);
   state.counters["err_test_fails"] = static_cast<double>(stats.error_test_failures);
   state.SetItemsProcessed(samples);
-  state.SetLabel(integrator == Integrator::kAdams ? "adams" : "bdf");
+  state.SetLabel(integrator == Integrator::kAdams ? "adams"
+                 : integrator == Integrator::kBdf ? "bdf"
+                                                  : "rk4");
 }
 
 void BM_FzgSpur(benchmark::State& state) {
   static const sim::Model model = FzgModel(false);
   Run(state, model, 1.0, 78125.0, static_cast<Integrator>(state.range(0)));
 }
-BENCHMARK(BM_FzgSpur)->Arg(0)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FzgSpur)->Arg(0)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_FzgHelical20Slices(benchmark::State& state) {
   try {
@@ -80,13 +82,13 @@ void BM_FzgHelical20Slices(benchmark::State& state) {
     state.SkipWithError(e.what());
   }
 }
-BENCHMARK(BM_FzgHelical20Slices)->Arg(0)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FzgHelical20Slices)->Arg(0)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Adams (0) against BDF + dense (1): the measurement that picks the default integrator
+// Adams (0), BDF + dense (1) and the fixed-step rk4 (2): the measurement behind the default
 void BM_SingleStage(benchmark::State& state) {
   static const sim::Model model = SingleStageModel();
   Run(state, model, 1.9, 100000.0, static_cast<Integrator>(state.range(0)));
 }
-BENCHMARK(BM_SingleStage)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SingleStage)->Arg(0)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

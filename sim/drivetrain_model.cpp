@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -13,6 +14,12 @@
 
 namespace gearsim::sim {
 namespace {
+
+// tanh(x), the smoothed sign of friction laws; for |x| >= 20 tanh(x) rounds to ±1 exactly
+// (1 − tanh 20 = 8.5e-18 < half an ulp of 1), so the shortcut changes no result
+inline double SmoothSign(double x) {
+  return std::abs(x) >= 20.0 ? std::copysign(1.0, x) : std::tanh(x);
+}
 
 double Interp(const std::vector<TablePoint>& t, double x) {
   if (x <= t.front().x) return t.front().y;
@@ -86,8 +93,9 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
   for (int j = 0; j < nslices; ++j) {
     const double arg = roll - m.slices[j].offset_m;
     const double cyc = std::floor(arg / m.pbt);
-    const double phase = arg - cyc * m.pbt;
-    const long n = static_cast<long>(cyc);
+    // bounded even for a diverged (huge) angle: the pair loop below ends, no index overflows
+    const double phase = std::clamp(arg - cyc * m.pbt, 0.0, m.pbt);
+    const long n = std::abs(cyc) < 1e15 ? static_cast<long>(cyc) : 0;
     int slot = 0;
     for (double s = m.s_a + phase; s <= m.s_e; s += m.pbt, ++slot) {
       const long id = n - slot;
@@ -116,7 +124,7 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
       r.stiffness += k;
       // friction μ|F| against the sliding velocity v_g = v1y − v2y (sign change at C)
       const double vslide = (s * w1 + vy1) - ((s - m.t1t2) * w2 + vy2);
-      const double fr = -m.mu * std::abs(fp) * std::tanh(vslide / kSlideSmoothingMS);
+      const double fr = -m.mu * std::abs(fp) * SmoothSign(vslide / kSlideSmoothingMS);
       r.dissipated -= fr * vslide;
       fn += fp;
       fy += fr;
@@ -141,7 +149,7 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
   // churning, eq. (3), on the wheel: P = C v^p, T = −C r_w^p |ω|^(p−1) tanh(ω/ω_ε)
   if (m.churn_coeff > 0.0) {
     const double tc = m.churn_coeff * std::pow(m.rw2, m.churn_p) *
-                      std::pow(std::abs(w2), m.churn_p - 1.0) * std::tanh(w2 / kSignSmoothingRadS);
+                      std::pow(std::abs(w2), m.churn_p - 1.0) * SmoothSign(w2 / kSignSmoothingRadS);
     if (f != nullptr) f[m.wheel] -= sg * tc;
     r.dissipated += tc * w2;
   }
@@ -161,14 +169,15 @@ BearingTotals EvalBearing(const BearingElement& b, const double* q, const double
   double fx = -b.c * vx, fy = -b.c * vy;
   if (dr > 0.0) {
     // δ_r [µm] = A R^n  →  R = (δ_r/A)^(1/n); stored energy ∫R dδ = R δ_r / (1/n + 1)
-    const double u = dr / units::kUm.factor / b.coeff_um;
-    r.radial_n = b.exponent == 2.0 / 3.0 ? u * std::sqrt(u) : std::pow(u, 1.0 / b.exponent);
-    fx -= r.radial_n * x / dr;
-    fy -= r.radial_n * y / dr;
-    r.potential = r.radial_n * dr / (1.0 / b.exponent + 1.0);
+    const double u = dr * b.inv_coeff_m;
+    r.radial_n = b.exponent == 2.0 / 3.0 ? u * std::sqrt(u) : b.force_law(u);
+    const double per_m = r.radial_n / dr;
+    fx -= per_m * x;
+    fy -= per_m * y;
+    r.potential = r.radial_n * dr * b.energy_factor;
   }
   // friction torque, eq. (7): M = 0.5 μ P d_m
-  const double tf = 0.5 * b.mu * r.radial_n * b.d_m * std::tanh(w / kSignSmoothingRadS);
+  const double tf = 0.5 * b.mu * r.radial_n * b.d_m * SmoothSign(w / kSignSmoothingRadS);
   r.dissipated = b.c * (vx * vx + vy * vy) + tf * w;
   if (f != nullptr) {
     f[b.lateral] += fx;
@@ -264,7 +273,7 @@ void AccumulateForces(const Model& model, double t, const double* q, const doubl
   if (model.motor.body >= 0) f[model.motor.body] += MotorTorque(model.motor, t, v[model.motor.body]);
   if (model.load.body >= 0) {
     const double w = v[model.load.body];
-    f[model.load.body] -= LoadTorque(model.load.spec, w) * std::tanh(w / kSignSmoothingRadS);
+    f[model.load.body] -= LoadTorque(model.load.spec, w) * SmoothSign(w / kSignSmoothingRadS);
   }
 }
 
@@ -327,7 +336,7 @@ EnergyRates EvalEnergy(const Model& model, double t, std::span<const double> x, 
   }
   if (model.load.body >= 0) {
     const double w = v[model.load.body];
-    e.dissipated_w += LoadTorque(model.load.spec, w) * std::tanh(w / kSignSmoothingRadS) * w;
+    e.dissipated_w += LoadTorque(model.load.spec, w) * SmoothSign(w / kSignSmoothingRadS) * w;
   }
   return e;
 }
@@ -391,7 +400,7 @@ void EvalOutputs(const Model& model, double t, std::span<const double> x, Worksp
   }
   if (model.load.body >= 0) {
     const double w = v[model.load.body];
-    const double tl = LoadTorque(model.load.spec, w) * std::tanh(w / kSignSmoothingRadS);
+    const double tl = LoadTorque(model.load.spec, w) * SmoothSign(w / kSignSmoothingRadS);
     out[k++] = tl;
     e.dissipated_w += tl * w;
   }
@@ -404,8 +413,12 @@ namespace {
 
 // Levenberg–Marquardt on the static residual: unknowns are the positions except the
 // reference angle, plus the reference speed (speed-dependent motor) and the preload twist.
-std::vector<double> SolveStatic(Model& model, double speed, bool solve_speed, int preload_shaft,
-                                double target_t1) {
+// One Levenberg–Marquardt solve with the train turned so that the first mesh's pinion sits
+// `roll_fraction` of its path of contact past a pair entry. Returns false (x and the preload
+// left at the best point, `residual` set) when it does not converge.
+bool SolveStaticAt(Model& model, double speed, bool solve_speed, int preload_shaft,
+                   double target_t1, double roll_fraction, std::vector<double>& x_out,
+                   double& residual_out) {
   const int nq = model.num_q, ref = model.reference_body;
   const int nz = nq - 1 + (solve_speed ? 1 : 0) + (preload_shaft >= 0 ? 1 : 0);
   const int nr = nq - 1 + (solve_speed ? 1 : 0) + (preload_shaft >= 0 ? 1 : 0);
@@ -430,15 +443,15 @@ std::vector<double> SolveStatic(Model& model, double speed, bool solve_speed, in
   const MeshElement* pm = nullptr;
   if (preload_shaft >= 0) pm = &model.meshes[model.test_mesh];
   // rigid-body phase of the solve: at θ = 0 a tooth pair enters the mesh, where k(θ) jumps and
-  // the residual is discontinuous; turn the whole train so the first mesh's pinion sits in the
-  // middle of its single-contact zone, εα pbt/2 of roll past an entry
+  // the residual is discontinuous; turn the whole train so the first mesh's pinion sits
+  // roll_fraction · εα pbt of roll past an entry (1/2: the middle of the single-contact zone)
   std::vector<double> base(nq, 0.0);
   if (!model.meshes.empty()) {
     const MeshElement& m0 = model.meshes[model.test_mesh >= 0 ? model.test_mesh : 0];
     const double ratio = model.bodies[m0.pinion].speed_ratio;
     if (ratio != 0.0) {
       const double eps = (m0.s_e - m0.s_a) / m0.pbt;
-      const double theta_ref = 0.5 * eps * m0.pbt / m0.rb1 / ratio;
+      const double theta_ref = roll_fraction * eps * m0.pbt / m0.rb1 / ratio;
       for (std::size_t i = 0; i < model.bodies.size(); ++i) {
         base[i] = model.bodies[i].speed_ratio * theta_ref;
       }
@@ -507,13 +520,31 @@ std::vector<double> SolveStatic(Model& model, double speed, bool solve_speed, in
   residual(z);  // leaves x and the preload at the solution
   double scale = 1.0;
   for (int i = 0; i < nq; ++i) scale = std::max(scale, std::abs(ws.force[i]));
-  if (!(r.norm() <= 1e-6 * scale + 1e-6 * std::abs(target_t1) + 1e-6)) {
-    throw SimulationError(0.0, model.spec.name, "static",
-                          StrCat("no static equilibrium found (residual ", FormatNumber(r.norm()),
-                                 "); check that the load can be carried (motor torque, "
-                                 "preload) and every body is restrained"));
+  x_out = x;
+  residual_out = r.norm();
+  return r.norm() <= 1e-6 * scale + 1e-6 * std::abs(target_t1) + 1e-6;
+}
+
+// The static state. With sliced (helical) meshes a slice enters the contact every pbt/slices
+// of roll, and the residual steps there; when the elastic wind-up puts the equilibrium on such a
+// step, none exists at that phase, so the solve is repeated at other phases of the train (the
+// static state is needed at some angle, not at a given one).
+std::vector<double> SolveStatic(Model& model, double speed, bool solve_speed, int preload_shaft,
+                                double target_t1) {
+  static constexpr double kFractions[] = {0.5, 0.4, 0.6, 0.3, 0.7, 0.45, 0.55, 0.35, 0.65, 0.25,
+                                          0.75, 0.2, 0.8};
+  std::vector<double> x;
+  double best = std::numeric_limits<double>::infinity();
+  for (const double f : kFractions) {
+    double res = 0.0;
+    if (SolveStaticAt(model, speed, solve_speed, preload_shaft, target_t1, f, x, res)) return x;
+    best = std::min(best, res);
   }
-  return x;
+  throw SimulationError(0.0, model.spec.name, "static",
+                        StrCat("no static equilibrium found (smallest residual ",
+                               FormatNumber(best), " at ", std::size(kFractions),
+                               " phases of the train); check that the load can be carried "
+                               "(motor torque, preload) and every body is restrained"));
 }
 
 }  // namespace
@@ -652,6 +683,9 @@ Model Assemble(const GearboxSpec& gearbox, const RigSpec& rig,
       e.coeff_um = c5 * std::pow(b.load_factor / (b.rolling_elements * ca), 2.0 / 3.0) /
                    (std::cbrt(dk_mm) * ca);
     }
+    e.force_law = PowerLaw(1.0 / e.exponent);
+    e.inv_coeff_m = 1.0 / (units::kUm.factor * e.coeff_um);
+    e.energy_factor = 1.0 / (1.0 / e.exponent + 1.0);
     e.c = b.damping_n_s_per_m;
     e.mu = b.friction_coefficient;
     e.d_m = b.mean_diameter_m;

@@ -7,6 +7,7 @@
 #include "sim/drivetrain_spec.h"
 #include "sim/gearbox_spec.h"
 #include "sim/mesh_stiffness.h"
+#include "sim/power_law.h"
 
 /// The assembled drivetrain: immutable Model, Workspace, the one right-hand side and the
 /// output/energy functions (STYLE.md §3.4–3.6). Conventions: sim/conventions.h.
@@ -30,7 +31,7 @@ struct MeshPerturbation {
 };
 
 inline constexpr double kSignSmoothingRadS = 0.1;   ///< ω_ε of tanh(ω/ω_ε) [rad/s].
-inline constexpr double kSlideSmoothingMS = 1e-3;   ///< v_ε for friction sign [m/s].
+inline constexpr double kSlideSmoothingMS = 1e-2;   ///< v_ε for friction sign [m/s] (docs/model.md).
 
 struct BodyElement {
   std::string name;
@@ -64,6 +65,9 @@ struct BearingElement {
   std::string name;
   int body{}, lateral{};
   double coeff_um{}, exponent{};   ///< δ_r [µm] = coeff · R^exponent.
+  PowerLaw force_law;              ///< R = (δ_r/coeff)^(1/exponent).
+  double inv_coeff_m{};            ///< 1/(coeff · 1 µm) [1/m].
+  double energy_factor{};          ///< 1/(1/exponent + 1): stored energy = R δ_r · this.
   double c{}, mu{}, d_m{};
 };
 struct MotorElement {

@@ -8,12 +8,15 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <numeric>
+#include <optional>
 
 #include "common/check.h"
+#include "sim/modes.h"
 
 namespace gearsim::sim {
 namespace {
@@ -141,6 +144,84 @@ class Cvode {
   UserData* ud_{nullptr};
 };
 
+/// Classical 4th-order Runge–Kutta with a fixed step h (Hairer–Nørsett–Wanner, Solving ODEs I,
+/// §II.1, the "classical" tableau 0, 1/2, 1/2, 1; weights 1/6, 1/3, 1/3, 1/6). Time is kept as
+/// t0 + n h so that output samples land on the grid without drift.
+class Rk4 {
+ public:
+  Rk4(const Model& model, const std::vector<double>& x0, double t0, double h, Workspace* ws)
+      : model_(model), ws_(ws), t0_(t0), h_(h), x_(x0), k1_(x0.size()), k2_(x0.size()),
+        k3_(x0.size()), k4_(x0.size()), tmp_(x0.size()) {}
+
+  double Time() const { return t0_ + static_cast<double>(n_) * h_; }
+  /// Takes `steps` steps; `f_now`, when given, is f(Time(), x) already evaluated (the caller's
+  /// output evaluation), saving the first stage of the first step.
+  void Step(long steps, const double* f_now) {
+    const std::size_t n = x_.size();
+    for (long s = 0; s < steps; ++s) {
+      const double t = Time();
+      if (f_now != nullptr && s == 0) {
+        std::copy(f_now, f_now + n, k1_.begin());
+      } else {
+        Eval(t, x_, k1_);
+      }
+      for (std::size_t i = 0; i < n; ++i) tmp_[i] = x_[i] + 0.5 * h_ * k1_[i];
+      Eval(t + 0.5 * h_, tmp_, k2_);
+      for (std::size_t i = 0; i < n; ++i) tmp_[i] = x_[i] + 0.5 * h_ * k2_[i];
+      Eval(t + 0.5 * h_, tmp_, k3_);
+      for (std::size_t i = 0; i < n; ++i) tmp_[i] = x_[i] + h_ * k3_[i];
+      Eval(t + h_, tmp_, k4_);
+      bool finite = true;
+      for (std::size_t i = 0; i < n; ++i) {
+        x_[i] += h_ / 6.0 * (k1_[i] + 2.0 * (k2_[i] + k3_[i]) + k4_[i]);
+        finite = finite && std::isfinite(x_[i]);
+      }
+      ++n_;
+      if (!finite) {
+        throw SimulationError(Time(), "rk4", "",
+                              StrCat("the state became non-finite at t = ", FormatNumber(Time()),
+                                     " s with the fixed step h = ", FormatNumber(h_),
+                                     " s; raise substeps or use integrator adams"));
+      }
+    }
+  }
+  std::span<const double> State() const { return x_; }
+  SolverStats Stats() const {
+    SolverStats st;
+    st.steps = n_;
+    st.rhs_evals = evals_;
+    return st;
+  }
+
+ private:
+  void Eval(double t, const std::vector<double>& x, std::vector<double>& f) {
+    EvalDerivatives(model_, t, x, f, *ws_);
+    ++evals_;
+  }
+  const Model& model_;
+  Workspace* ws_;
+  double t0_, h_;
+  long n_{0}, evals_{0};
+  std::vector<double> x_, k1_, k2_, k3_, k4_, tmp_;
+};
+
+// largest mesh stiffness over one mesh period (64 phases) [N/m]
+double MaxMeshStiffness(const MeshElement& m) {
+  if (m.constant_k > 0.0) return m.constant_k;  // one pair, always in contact
+  double kmax = 0.0;
+  for (int i = 0; i < 64; ++i) {
+    const double roll = m.pbt * (i + 0.5) / 64.0;
+    double k = 0.0;
+    for (const MeshSlice& sl : m.slices) {
+      const double arg = roll - sl.offset_m;
+      const double phase = arg - std::floor(arg / m.pbt) * m.pbt;
+      for (double s = m.s_a + phase; s <= m.s_e; s += m.pbt) k += m.proj * m.curve.Eval(s) * sl.width_m;
+    }
+    kmax = std::max(kmax, k);
+  }
+  return kmax;
+}
+
 // crossing detector of an angle through multiples of `period` (either rotation sense)
 struct Marker {
   int channel{};
@@ -152,6 +233,62 @@ struct Marker {
 };
 
 }  // namespace
+
+int FixedStepSubsteps(const Model& model, double sample_rate_hz, std::span<const double> state) {
+  GEARSIM_CHECK_FIELD(sample_rate_hz > 0.0, "options", "sample_rate_hz", sample_rate_hz, "Hz",
+                      "must be > 0");
+  const int n = model.num_q;
+  std::vector<double> mv, kv;
+  LinearisedMatrices(model, mv, kv);
+  // M is diagonal: ω² are the eigenvalues of M^-1/2 K M^-1/2
+  Eigen::MatrixXd a = Eigen::Map<const Eigen::MatrixXd>(kv.data(), n, n);
+  for (int i = 0; i < n; ++i) {
+    const double mi = mv[static_cast<std::size_t>(i) * n + i];
+    a.row(i) /= std::sqrt(mi);
+    a.col(i) /= std::sqrt(mi);
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(a, Eigen::EigenvaluesOnly);
+  double w2 = es.info() == Eigen::Success ? std::max(es.eigenvalues().maxCoeff(), 0.0) : 0.0;
+  // K with every mesh at its stiffest stays below s K, s = max k_max/k̄ (all terms are PSD)
+  double s = 1.0;
+  for (const MeshElement& m : model.meshes) {
+    if (m.k_mean > 0.0) s = std::max(s, MaxMeshStiffness(m) / m.k_mean);
+  }
+  double omega = std::sqrt(w2 * s);
+  const MotorElement& mo = model.motor;
+  if (mo.body >= 0) {
+    double slope = 0.0;
+    if (mo.model == MotorModel::kKloss && mo.breakdown_slip_speed_rad_s > 0.0) {
+      slope = 2.0 * mo.breakdown_torque_n_m / mo.breakdown_slip_speed_rad_s;
+    } else if (mo.model == MotorModel::kTable) {
+      for (std::size_t i = 1; i < mo.table.size(); ++i) {
+        slope = std::max(slope, std::abs((mo.table[i].y - mo.table[i - 1].y) /
+                                         (mo.table[i].x - mo.table[i - 1].x)));
+      }
+    }
+    omega = std::max(omega, slope / model.bodies[mo.body].inertia_kg_m2 * kRk4OmegaH / kRk4LambdaH);
+  }
+  // friction μ|F| tanh(v_g/v_ε) near the pitch point: the real eigenvalue μ|F|/v_ε gᵀM⁻¹g, g the
+  // sliding velocity's gradient (s_C on θ1, 1 on y1, −(s_C − T1T2) on θ2, −1 on y2), |F| taken as
+  // 1.5 × the static mesh force (single contact, dynamic margin)
+  if (!model.meshes.empty()) {
+    Workspace ws = MakeWorkspace(model);
+    std::vector<double> out(model.channels.size());
+    EvalOutputs(model, 0.0, state.empty() ? std::span<const double>(model.x0) : state, ws, out);
+    for (std::size_t i = 0; i < model.meshes.size(); ++i) {
+      const MeshElement& m = model.meshes[i];
+      const BodyElement& bp = model.bodies[m.pinion];
+      const BodyElement& bw = model.bodies[m.wheel];
+      double gmg = m.s_c * m.s_c / bp.inertia_kg_m2 +
+                   (m.s_c - m.t1t2) * (m.s_c - m.t1t2) / bw.inertia_kg_m2;
+      if (bp.lateral >= 0) gmg += 1.0 / bp.mass_kg;
+      if (bw.lateral >= 0) gmg += 1.0 / bw.mass_kg;
+      const double lambda = m.mu * 1.5 * std::abs(ws.mesh_totals[5 * i]) / kSlideSmoothingMS * gmg;
+      omega = std::max(omega, lambda * kRk4OmegaH / kRk4LambdaH);
+    }
+  }
+  return std::max(1, static_cast<int>(std::ceil(omega / (kRk4OmegaH * sample_rate_hz))));
+}
 
 const Signal* Record::Find(const std::string& name) const {
   for (const Signal& s : channels) {
@@ -177,11 +314,26 @@ Record Simulate(const Model& model, const SimulateOptions& o) {
   Workspace ws = MakeWorkspace(model);
   Workspace out_ws = MakeWorkspace(model);
   UserData ud{&model, &ws, nullptr};
-  Cvode cv(model, o, x0, 0.0, &ud);
-  if (o.settle_s > 0.0) cv.Advance(o.settle_s);
+  GEARSIM_CHECK_FIELD(o.substeps >= 0, "options", "substeps", o.substeps, "", "must be >= 0");
+  // CVODE, or RK4 on the output grid: settle for a whole number of steps, then `substeps`
+  // steps per sample, the first stage reusing the output evaluation's derivative
+  std::optional<Cvode> cv;
+  std::optional<Rk4> rk;
+  long substeps = 0;
+  double t_first = o.settle_s;
+  if (o.integrator == Integrator::kRk4) {
+    substeps = o.substeps > 0 ? o.substeps : FixedStepSubsteps(model, o.sample_rate_hz, x0);
+    const double h = 1.0 / (o.sample_rate_hz * static_cast<double>(substeps));
+    rk.emplace(model, x0, 0.0, h, &ws);
+    rk->Step(std::llround(o.settle_s / h), nullptr);
+    t_first = rk->Time();
+  } else {
+    cv.emplace(model, o, x0, 0.0, &ud);
+    if (o.settle_s > 0.0) cv->Advance(o.settle_s);
+  }
 
   Record rec;
-  rec.start_time_s = o.settle_s;
+  rec.start_time_s = t_first;
   rec.warnings = model.warnings;
   const std::size_t nch = model.channels.size();
   for (const ChannelInfo& c : model.channels) rec.channels.push_back({c.name, c.unit, o.sample_rate_hz, {}});
@@ -225,9 +377,10 @@ Record Simulate(const Model& model, const SimulateOptions& o) {
   std::vector<double> out(nch);
   for (auto& s : rec.channels) s.samples.reserve(o.on_chunk ? o.chunk_samples : nsamples);
   for (long i = 0; i < nsamples; ++i) {
-    const double t = o.settle_s + static_cast<double>(i) / o.sample_rate_hz;
-    if (i > 0 || o.settle_s > 0.0) cv.Advance(t);
-    const auto x = cv.State();
+    if (rk && i > 0) rk->Step(substeps, out_ws.xdot.data());
+    const double t = rk ? rk->Time() : t_first + static_cast<double>(i) / o.sample_rate_hz;
+    if (cv && (i > 0 || o.settle_s > 0.0)) cv->Advance(t);
+    const auto x = rk ? rk->State() : cv->State();
     EvalOutputs(model, t, x, out_ws, out);
     for (std::size_t c = 0; c < nch; ++c) rec.channels[c].samples.push_back(out[c]);
     for (Marker& mk : markers) {
@@ -251,9 +404,9 @@ Record Simulate(const Model& model, const SimulateOptions& o) {
       const MeshElement& me = model.meshes[m];
       KcState& s = kc[m];
       const double f = out[force_channel[m]];
-      const long interval =
-          static_cast<long>(std::floor((me.sense * me.rb1 * x[me.pinion] - me.slices[0].offset_m) /
-                                       me.pbt));
+      const double cycles =
+          std::floor((me.sense * me.rb1 * x[me.pinion] - me.slices[0].offset_m) / me.pbt);
+      const long interval = std::abs(cycles) < 1e15 ? static_cast<long>(cycles) : 0;
       if (!s.primed) {
         s.interval = interval;
         s.primed = true;
@@ -292,7 +445,7 @@ Record Simulate(const Model& model, const SimulateOptions& o) {
     ms.dynamic_factor = (s.n > 0 && ms.mean_force_n != 0.0) ? s.sum_max / s.n / ms.mean_force_n : 0.0;
     rec.meshes.push_back(ms);
   }
-  rec.stats = cv.Stats();
+  rec.stats = rk ? rk->Stats() : cv->Stats();
   rec.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return rec;
 }

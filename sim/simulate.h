@@ -1,16 +1,21 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "common/signal.h"
 #include "sim/drivetrain_model.h"
 
-/// Time integration of an assembled Model with SUNDIALS CVODE and bench-like records.
+/// Time integration of an assembled Model and bench-like records: SUNDIALS CVODE (Adams or
+/// BDF, error-controlled) or the classical fixed-step Runge–Kutta scheme on the output grid.
 namespace gearsim::sim {
 
-enum class Integrator { kAdams, kBdf };
+/// kAdams, kBdf: CVODE with rtol/atol_m. kRk4: classical 4th-order Runge–Kutta with a fixed
+/// step h = 1/(f_s · substeps), landing on every output sample; substeps from the stability
+/// bound of the linearised model (FixedStepSubsteps) unless given.
+enum class Integrator { kAdams, kBdf, kRk4 };
 
 struct SimulateOptions {
   double duration_s{1.0};            ///< Recorded time after the settle phase [s], > 0.
@@ -19,12 +24,14 @@ struct SimulateOptions {
   double rtol{1e-6};                 ///< CVODE relative tolerance [-].
   double atol_m{1e-10};              ///< Absolute tolerance of displacements [m]; angles use
                                      ///< atol_m / 0.05 m, velocities ×1e3 /s.
-  Integrator integrator{Integrator::kAdams};
+  Integrator integrator{Integrator::kRk4};   ///< docs/model.md: why rk4 is the default.
   double max_step_s{0.0};            ///< 0 = no limit.
   long max_steps{100000000};         ///< Per output interval (CVodeSetMaxNumSteps).
+  int substeps{0};                   ///< kRk4: steps per output interval, >= 0; 0 = automatic.
   std::vector<double> initial_state; ///< Empty = model.x0 (static equilibrium).
   double initial_speed_rad_s{0.0};   ///< > 0: start from StaticState at this speed instead.
-  int chunk_samples{65536};          ///< Samples per chunk passed to `on_chunk`.
+  int chunk_samples{4096};           ///< Samples per chunk passed to `on_chunk` (small: the
+                                     ///< chunk buffers stay in cache).
   /// When set, the record's channel samples are handed over chunk by chunk (and cleared), so
   /// memory stays bounded; markers and the summary are still accumulated.
   std::function<void(const std::vector<Signal>&)> on_chunk;
@@ -54,6 +61,21 @@ struct Record {
   double start_time_s{};          ///< Simulated time of the first sample (= settle_s).
   const Signal* Find(const std::string& name) const;
 };
+
+/// Steps per output interval for kRk4: the smallest n with ω_max h <= kRk4OmegaH, h = 1/(f_s n),
+/// where ω_max is the largest of the linearised model's natural frequencies (ComputeModes'
+/// K φ = ω² M φ at x0, with the stiffest mesh stiffness k_max instead of k̄), and λ h <= 2 for
+/// the real eigenvalues of the motor slope and the friction sign (see kRk4LambdaH). RK4's stability limit on the imaginary axis is ω h = 2.83; at
+/// ω h = 0.5 its frequency error is (ωh)⁴/120 = 5e-4 and its numerical damping 2e-4 per period.
+inline constexpr double kRk4OmegaH = 0.5;
+/// The same for real (damping-like) eigenvalues λ: λ h <= 2 (RK4's real-axis limit is 2.79);
+/// these come from the motor slope |∂T/∂ω|/J and the mesh friction's smoothed sign.
+inline constexpr double kRk4LambdaH = 2.0;
+/// The friction term uses the mesh forces at `state` (empty = model.x0; Simulate passes its
+/// initial state): a run-up from standstill against a speed-dependent brake starts unloaded, and
+/// should the bound be exceeded later the run stops with a clear error (set `substeps`).
+int FixedStepSubsteps(const Model& model, double sample_rate_hz,
+                      std::span<const double> state = {});
 
 /// Integrates `model` and records it. Markers: `<body>.once_per_rev` for the test mesh's
 /// pinion and wheel, `<mesh>.tooth_cycle` once per hunting-tooth cycle (z2/gcd(z1, z2) pinion

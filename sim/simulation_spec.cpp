@@ -33,6 +33,8 @@ void Validate(const SimulationSpec& s) {
                       "must be in (0, 1e-2)");
   GEARSIM_CHECK_FIELD(s.atol_m > 0.0, "", "atol_um", s.atol_m / units::kUm, "um", "must be > 0");
   GEARSIM_CHECK_FIELD(s.max_step_s >= 0.0, "", "max_step_s", s.max_step_s, "s", "must be >= 0");
+  GEARSIM_CHECK_FIELD(s.substeps >= 0 && s.substeps <= 1000, "", "substeps", s.substeps, "",
+                      "must be in 0…1000 (0 = automatic)");
   GEARSIM_CHECK_FIELD(s.seed >= 0, "", "seed", s.seed, "", "must be >= 0");
 }
 
@@ -152,6 +154,7 @@ SimulateOptions ToSimulateOptions(const SimulationSpec& spec) {
   o.atol_m = spec.atol_m;
   o.integrator = spec.integrator;
   o.max_step_s = spec.max_step_s;
+  o.substeps = spec.substeps;
   return o;
 }
 

@@ -17,8 +17,8 @@ namespace gearsim::sim {
 /// The schema key every simulation file must carry.
 inline constexpr const char* kSimulationSchema = "gearsim.simulation/1";
 
-inline constexpr EnumName<Integrator> kIntegratorNames[] = {{Integrator::kAdams, "adams"},
-                                                            {Integrator::kBdf, "bdf"}};
+inline constexpr EnumName<Integrator> kIntegratorNames[] = {
+    {Integrator::kAdams, "adams"}, {Integrator::kBdf, "bdf"}, {Integrator::kRk4, "rk4"}};
 
 /// Speed and load overriding the rig's motor set point and preload/brake. Zero = keep the rig's.
 ///   speed: the motor set point n_set = n / i_body, i_body = ω_body/ω_motor (rigid limit), as
@@ -61,8 +61,9 @@ struct SimulationSpec {
   double sample_rate_hz{78125.0};         ///< Output grid f_s [Hz], > 0.
   double rtol{1e-6};                      ///< CVODE relative tolerance [-], in (0, 1e-2).
   double atol_m{1e-10};                   ///< Displacement absolute tolerance [m], > 0.
-  Integrator integrator{Integrator::kAdams};
+  Integrator integrator{Integrator::kRk4};   ///< docs/model.md: why rk4 is the default.
   double max_step_s{0.0};                 ///< Solver step limit [s], >= 0; 0 = none.
+  int substeps{0};                        ///< rk4: steps per output sample, >= 0; 0 = automatic.
   int seed{0};                            ///< Recorded for stochastic faults [-], >= 0.
   OutputSpec outputs;
   std::string faults_file;                ///< Fault list (gearsim.faults/1), relative to this
@@ -81,6 +82,7 @@ struct SimulationSpec {
     a.Optional("atol_um", atol_m, units::kUm);
     a.Optional("integrator", integrator, kIntegratorNames);
     a.Optional("max_step_s", max_step_s);
+    a.Optional("substeps", substeps);
     a.Optional("seed", seed);
     a.Optional("outputs", outputs);
     a.Optional("faults_file", faults_file);

@@ -13,7 +13,7 @@ settle_s: 0.05
 sample_rate_hz: 78125
 rtol: 1.0e-6
 atol_um: 1.0e-4
-integrator: adams
+integrator: rk4                  # fixed step (default); adams/bdf: CVODE with rtol, atol_um
 seed: 1
 outputs:
   bearings: A, C

@@ -85,7 +85,7 @@ TEST(SimulateCli, ConfigErrorsExitTwo) {
   EXPECT_THAT(r.out, HasSubstr("duration_s = -1 [s]: must be > 0"));
   r = Gearsim("simulate --preset no-such-preset");
   EXPECT_EQ(r.exit_code, 2);
-  r = Gearsim("simulate --preset single-stage --integrator rk4");
+  r = Gearsim("simulate --preset single-stage --integrator euler");
   EXPECT_EQ(r.exit_code, 2);
   r = Gearsim("simulate --preset single-stage --load-mpa 1 --torque-n-m 2");
   EXPECT_EQ(r.exit_code, 2);

@@ -170,6 +170,7 @@ void RunSingleStage(const std::string& path, const std::function<void()>& in_chu
   o.duration_s = 0.05;
   o.chunk_samples = 1024;
   o.max_steps = max_steps;
+  if (max_steps < 100000000) o.integrator = sim::Integrator::kAdams;  // CVODE runs out of steps
   RecordWriter w(path);
   o.on_chunk = [&](const std::vector<Signal>& c) {
     w.Append(c);

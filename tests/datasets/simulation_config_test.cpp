@@ -85,8 +85,8 @@ TEST(SimulationConfig, ErrorsNameFileLineAndColumn) {
               "2:10: gearbox = 'missing.yaml': no such file (resolved against the simulation "
               "file to '");
   ExpectError("schema: gearsim.simulation/1\npreset: single-stage\nduration_s: 1\n"
-              "integrator: rk4\n",
-              "4:13: integrator = 'rk4': must be one of adams, bdf");
+              "integrator: euler\n",
+              "4:13: integrator = 'euler': must be one of adams, bdf, rk4");
   ExpectError("schema: gearsim.simulation/1\npreset: single-stage\nduration_s: -1\n",
               "3:13: duration_s = -1 [s]: must be > 0");
   ExpectError("schema: gearsim.simulation/2\npreset: single-stage\nduration_s: 1\n",

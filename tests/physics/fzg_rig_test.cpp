@@ -83,5 +83,41 @@ TEST(FzgRigPhysics, PreloadRigidRatioAndMarkersAtTheDefaultPoint) {
   EXPECT_EQ(run.rec.events.size(), 3u);
 }
 
+// The helical test pair of benchmark (b): β = 0.25 rad at its standard centre distance, 20
+// face slices. A slice enters the contact every p_bt/20 of roll and the static residual steps
+// there; the solve repeats at other phases of the train until the equilibrium is off a step.
+// The static state then carries the preload torque, and a short run keeps it on average.
+TEST(FzgRigPhysics, HelicalTwentySliceTestPairFindsItsStaticStateAndRuns) {
+  GearboxSpec g = datasets::LoadGearboxPreset("fzg-rig");
+  for (auto& p : g.pairs) {
+    if (p.name != "test") continue;
+    p.stiffness.slices = 20;
+    p.helix_angle_rad = 0.25;
+    p.center_distance_m = 0.0;
+  }
+  FzgRun run{Assemble(g, g.rigs.front(), {}, "rigs[0]"), {}};
+  const Model& m = run.model;
+  const MeshElement& test = m.meshes[m.test_mesh];
+  ASSERT_EQ(test.slices.size(), 20u);
+  Workspace ws = MakeWorkspace(m);
+  std::vector<double> out(m.channels.size());
+  EvalOutputs(m, 0.0, m.x0, ws, out);
+  double f0 = 0.0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (m.channels[i].name == "test.force") f0 = out[i];
+  }
+  const double f = m.preload_pinion_torque_n_m / test.rb1;
+  EXPECT_NEAR(f0, f, 1e-6 * f);
+  SimulateOptions o;
+  o.settle_s = 0.02;
+  o.duration_s = 0.03;
+  run.rec = Simulate(run.model, o);
+  for (const auto& s : run.rec.meshes) {
+    if (s.name == "test") {
+      EXPECT_NEAR(s.mean_force_n, f, kMeanForceTol * f);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gearsim::sim

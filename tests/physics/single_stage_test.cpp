@@ -112,7 +112,8 @@ struct RigRun {
   Record rec;
 };
 
-RigRun RunAt(double motor_rpm, double duration_s, bool ramp) {
+RigRun RunAt(double motor_rpm, double duration_s, bool ramp,
+             Integrator integrator = Integrator::kRk4) {
   GearboxSpec g = Preset();
   RigSpec& r = g.rigs[0];
   r.motor.speed.speed_rad_s = motor_rpm * units::kRpm;
@@ -126,6 +127,11 @@ RigRun RunAt(double motor_rpm, double duration_s, bool ramp) {
   SimulateOptions o;
   o.settle_s = ramp ? 0.0 : 0.05;
   o.duration_s = duration_s;
+  o.integrator = integrator;
+  if (integrator != Integrator::kRk4) {
+    o.rtol = 1e-8;  // the error-controlled reference
+    o.atol_m = 1e-12;
+  }
   run.rec = Simulate(run.model, o);
   return run;
 }
@@ -167,8 +173,12 @@ TEST(SingleStagePhysics, RigidSpeedRatioMeshLineAndMarkers) {
 // and the neglected parametric term ½δ² dk/dt (bounded, oscillating) are far below it.
 constexpr double kEnergyTol = 0.01;
 
-TEST(SingleStagePhysics, EnergyBalanceOverARunUp) {
-  const RigRun run = RunAt(600.0, 0.3, true);
+class EnergyBalance : public ::testing::TestWithParam<Integrator> {};
+INSTANTIATE_TEST_SUITE_P(Integrators, EnergyBalance,
+                         ::testing::Values(Integrator::kRk4, Integrator::kAdams));
+
+TEST_P(EnergyBalance, OverARunUp) {
+  const RigRun run = RunAt(600.0, 0.3, true, GetParam());
   const Signal& pin = *run.rec.Find("power.input");
   const Signal& pd = *run.rec.Find("power.dissipated");
   const Signal& e = *run.rec.Find("energy.stored");
@@ -181,6 +191,36 @@ TEST(SingleStagePhysics, EnergyBalanceOverARunUp) {
   const double de = e.samples.back() - e.samples.front();
   EXPECT_GT(de, 0.1 * w_in);  // the run-up stores a fair share (~12 %) of the input
   EXPECT_NEAR(w_in, w_d + de, kEnergyTol * w_in) << "W_in " << w_in << " W_d " << w_d << " dE " << de;
+}
+
+double Rms(const Signal& s) {
+  const double mean = Mean(s);
+  double sum = 0;
+  for (double v : s.samples) sum += (v - mean) * (v - mean);
+  return std::sqrt(sum / s.samples.size());
+}
+
+// The default fixed-step RK4 (one step per 12.8 µs sample here, ω h <= 0.5 for the stiffest
+// mode) against CVODE Adams at rtol 1e-8, atol 1e-12 m on the stepped-stiffness mesh: the
+// summary figures agree to a fraction of the tolerances a bench measurement has. Measured on the
+// fzg-rig (docs/model.md): K_c 0.06 %, RMS velocity 0.2 %, peak force 0.9 % (first order in h,
+// as the stiffness steps at pair entry limit RK4's order there).
+TEST(SingleStagePhysics, Rk4AgreesWithErrorControlledAdams) {
+  const RigRun rk = RunAt(1000.0, 0.1, false, Integrator::kRk4);
+  const RigRun ad = RunAt(1000.0, 0.1, false, Integrator::kAdams);
+  EXPECT_EQ(rk.rec.stats.error_test_failures, 0);
+  // four stages a step, the first of each sample's first step taken from the output pass
+  const long samples = static_cast<long>(rk.rec.channels.front().samples.size());
+  EXPECT_EQ(rk.rec.stats.rhs_evals, 4 * rk.rec.stats.steps - (samples - 1));
+  const MeshSummary& a = rk.rec.meshes[0];
+  const MeshSummary& b = ad.rec.meshes[0];
+  EXPECT_NEAR(a.dynamic_factor, b.dynamic_factor, 0.005 * b.dynamic_factor);
+  EXPECT_NEAR(a.mean_force_n, b.mean_force_n, 0.001 * b.mean_force_n);
+  EXPECT_NEAR(a.max_force_n, b.max_force_n, 0.02 * b.max_force_n);
+  for (const char* name : {"A.velocity", "mesh.dte", "mesh.force"}) {
+    const double ra = Rms(*rk.rec.Find(name)), rb = Rms(*ad.rec.Find(name));
+    EXPECT_NEAR(ra, rb, 0.01 * rb) << name;
+  }
 }
 
 }  // namespace

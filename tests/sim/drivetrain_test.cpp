@@ -94,7 +94,12 @@ TEST(DrivetrainTest, RigidSpeedRatioIsMinusZ1OverZ2) {
 // Tolerance 0.5 % (the issue's); the crossing interpolation at 2 MHz is good to ~1e-4.
 constexpr double kFrequencyTol = 0.005;
 
-TEST(DrivetrainTest, FreeVibrationFrequencyOfConstantStiffnessMesh) {
+// the error-controlled CVODE run and the fixed-step RK4 run (ω h = 0.04 at 2 MHz)
+class FreeVibration : public ::testing::TestWithParam<Integrator> {};
+INSTANTIATE_TEST_SUITE_P(Integrators, FreeVibration,
+                         ::testing::Values(Integrator::kAdams, Integrator::kRk4));
+
+TEST_P(FreeVibration, FrequencyOfConstantStiffnessMesh) {
   const double k = 2.0e8;
   const GearboxSpec g = TwoGearBox(k, 20.0, 0.0);
   const Model model = Assemble(g, g.rigs[0], {}, "rigs[0]");
@@ -102,6 +107,7 @@ TEST(DrivetrainTest, FreeVibrationFrequencyOfConstantStiffnessMesh) {
   const double fn = std::sqrt(k / m.m_e) / (2.0 * std::numbers::pi);
   const double fd = fn * std::sqrt(1.0 - 0.1 * 0.1);
   SimulateOptions o;
+  o.integrator = GetParam();
   o.settle_s = 0.0;
   o.duration_s = 8.0 / fn;
   o.sample_rate_hz = 2.0e6;
@@ -142,6 +148,7 @@ TEST(DrivetrainTest, SolverFailureNamesTimeAndFlag) {
   const GearboxSpec g = TwoGearBox(0.0, 20.0, 40.0);
   const Model model = Assemble(g, g.rigs[0], {}, "rigs[0]");
   SimulateOptions o;
+  o.integrator = Integrator::kAdams;
   o.settle_s = 0.01;
   o.duration_s = 0.01;
   o.max_steps = 3;
@@ -155,6 +162,57 @@ TEST(DrivetrainTest, SolverFailureNamesTimeAndFlag) {
     EXPECT_GT(e.time_s(), 0.0);
     EXPECT_THAT(e.what(), HasSubstr("CVode failed at t = "));
   }
+}
+
+// RK4 steps: ω h <= 0.5 for the (only) elastic mode ω = sqrt(k/m_e) of the torsional pair,
+// so n = ceil(ω / (0.5 f_s)); friction adds the real eigenvalue λ = μ (1.5 F) / v_ε · gᵀM⁻¹g
+// (λ h <= 2), g = (s_C, −(s_C − T1T2)) on (θ1, θ2), derived in FixedStepSubsteps' comment.
+TEST(DrivetrainTest, FixedStepSubstepsFollowTheStiffestModeAndFriction) {
+  const double k = 2.0e8;
+  const GearboxSpec g = TwoGearBox(k, 20.0, 0.0);
+  const Model model = Assemble(g, g.rigs[0], {}, "rigs[0]");
+  const double w = std::sqrt(k / model.meshes[0].m_e);
+  EXPECT_EQ(FixedStepSubsteps(model, w / (0.5 * 2.5)), 3);
+  EXPECT_EQ(FixedStepSubsteps(model, w / (0.5 * 0.9)), 1);
+
+  GearboxSpec gf = TwoGearBox(k, 400.0, 800.0);
+  gf.rigs[0].meshes[0].friction_coefficient = 0.4;
+  const Model mf = Assemble(gf, gf.rigs[0], {}, "rigs[0]");
+  const MeshElement& m = mf.meshes[0];
+  const std::vector<double> x = StaticState(mf, 10.0);  // the brake acts once turning
+  const double f = Channel(mf, x, "mesh.force");          // ≈ T1/r_b1
+  const double gmg = m.s_c * m.s_c / 1.0e-3 + (m.s_c - m.t1t2) * (m.s_c - m.t1t2) / 4.0e-3;
+  const double lambda = 0.4 * 1.5 * f / kSlideSmoothingMS * gmg;
+  ASSERT_GT(lambda / 4.0, 1.5 * w);  // friction dominates at this load
+  const double fs = 1.0e4;
+  EXPECT_EQ(FixedStepSubsteps(mf, fs, x), static_cast<int>(std::ceil(lambda / 2.0 / fs - 1e-9)));
+}
+
+// beyond RK4's stability limit (ω h = 2.83 on the imaginary axis) the run fails cleanly
+TEST(DrivetrainTest, Rk4BeyondItsStabilityLimitFailsWithTimeAndAdvice) {
+  const double k = 2.0e8;
+  const GearboxSpec g = TwoGearBox(k, 20.0, 0.0);
+  const Model model = Assemble(g, g.rigs[0], {}, "rigs[0]");
+  const double w = std::sqrt(k / model.meshes[0].m_e);
+  SimulateOptions o;
+  o.integrator = Integrator::kRk4;
+  o.substeps = 1;
+  o.sample_rate_hz = w / 4.0;  // ω h = 4: |R(4i)| = 7.6 per step
+  o.settle_s = 0.0;
+  o.duration_s = 2000.0 / o.sample_rate_hz;
+  o.initial_state.assign(model.num_states(), 0.0);
+  try {
+    Simulate(model, o);
+    FAIL() << "expected SimulationError";
+  } catch (const SimulationError& e) {
+    EXPECT_EQ(e.element(), "rk4");
+    EXPECT_GT(e.time_s(), 0.0);
+    EXPECT_THAT(e.what(), HasSubstr("the state became non-finite at t = "));
+    EXPECT_THAT(e.what(), HasSubstr("raise substeps or use integrator adams"));
+  }
+  o.substeps = -1;
+  EXPECT_THAT([&] { Simulate(model, o); },
+              ::testing::ThrowsMessage<InvalidInput>(HasSubstr("substeps = -1: must be >= 0")));
 }
 
 // ---- validation messages ----
