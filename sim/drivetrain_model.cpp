@@ -79,6 +79,15 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
   const double ddelta = m.rb1 * w1 + m.rb2 * w2 + vx1 - vx2;
   const double ecc = (m.ecc_p != 0.0 ? m.ecc_p * std::sin(th1 + m.ecc_p_phase) : 0.0) +
                      (m.ecc_w != 0.0 ? m.ecc_w * std::sin(th2 + m.ecc_w_phase) : 0.0);
+  // runout changes the centre distance by Δa; the mating tip, where contact starts, moves by
+  // Δa / sin α_w along the LOA (T1T2 = √(a² − (rb1 + rb2)²), ∂T1T2/∂a = 1/sin α_w). A path
+  // lengthened at its start (Δa < 0) lets the next pair in early: slot −1, stiffness c(s_A).
+  double s_start = m.s_a;
+  if (m.ecc_p != 0.0 || m.ecc_w != 0.0) {
+    const double da = m.ecc_p * std::cos(th1 + m.ecc_p_phase - m.alpha_w) +
+                      m.ecc_w * std::cos(th2 + m.ecc_w_phase - m.alpha_w);
+    s_start = m.s_a + da * m.inv_sin_alpha_w;
+  }
 
   // damping, eq. (2): k_z(v) floored at 0.1; c = 2 k_z sqrt(k̄ m_e), shared in proportion to
   // each pair's stiffness (c_pair = c k_pair / k̄)
@@ -96,15 +105,16 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
     // bounded even for a diverged (huge) angle: the pair loop below ends, no index overflows
     const double phase = std::clamp(arg - cyc * m.pbt, 0.0, m.pbt);
     const long n = std::abs(cyc) < 1e15 ? static_cast<long>(cyc) : 0;
-    int slot = 0;
-    for (double s = m.s_a + phase; s <= m.s_e; s += m.pbt, ++slot) {
+    int slot = s_start < m.s_a ? -1 : 0;
+    for (double s = m.s_a + phase + slot * m.pbt; s <= m.s_e; s += m.pbt, ++slot) {
+      if (s < s_start) continue;
       const long id = n - slot;
       const int ip = static_cast<int>(((id % m.z1) + m.z1) % m.z1);
       const int iw = static_cast<int>(((id % m.z2) + m.z2) % m.z2);
       const double yf = m.slice_y_frac[j];
       if (yf < m.loss_p[ip] || yf < m.loss_w[iw]) continue;
       double k = m.constant_k > 0.0 ? m.constant_k
-                                    : m.proj * m.curve.Eval(s) * m.slices[j].width_m;
+                                    : m.proj * m.curve.Eval(std::max(s, m.s_a)) * m.slices[j].width_m;
       k *= m.scale_p[ip] * m.scale_w[iw];
       const double u = (2.0 * s - m.s_a - m.s_e) / (m.s_e - m.s_a);
       const double e = m.dev_p[ip] + m.dev_w[iw] + 0.5 * u * (m.prof_p[ip] + m.prof_w[iw]) +
@@ -130,7 +140,7 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
       fy += fr;
       t1 += s * fr;
       t2 += (m.t1t2 - s) * fr;
-      if (pair_force != nullptr && slot < m.max_pairs) pair_force[slot] += fp;
+      if (pair_force != nullptr && slot >= 0 && slot < m.max_pairs) pair_force[slot] += fp;
     }
   }
   r.force = fn;
@@ -457,6 +467,27 @@ bool SolveStaticAt(Model& model, double speed, bool solve_speed, int preload_sha
       }
     }
   }
+  // deviations (wear, runout, flank tables) can hold the flanks apart at the start guess, where
+  // the residual is flat in the mesh's twist and the solve cannot move: wind each mesh (its
+  // pinion, or its wheel when the pinion is the reference) further, doubling, until it touches
+  {
+    const auto zindex = [&](int qi) { return qi < ref ? qi : qi - 1; };
+    std::vector<double> xs(model.num_states(), 0.0);
+    for (const MeshElement& m : model.meshes) {
+      const bool wind_pinion = m.pinion != ref;
+      const int body = wind_pinion ? m.pinion : m.wheel;
+      if (body == ref) continue;
+      const double r = wind_pinion ? m.rb1 : m.rb2;
+      double wind = 4e-6;
+      for (int tries = 0; tries < 20; ++tries) {
+        int k = 0;
+        for (int i = 0; i < nq; ++i) xs[i] = base[i] + ((i == ref) ? 0.0 : z(k++));
+        if (EvalMesh(m, model, xs.data(), xs.data() + nq, nullptr, nullptr).force > 0.0) break;
+        z(zindex(body)) += m.sense * wind / r;
+        wind *= 2.0;
+      }
+    }
+  }
   auto residual = [&](const Eigen::VectorXd& zz) {
     int k = 0;
     for (int i = 0; i < nq; ++i) x[i] = base[i] + ((i == ref) ? 0.0 : zz(k++));
@@ -661,6 +692,8 @@ Model Assemble(const GearboxSpec& gearbox, const RigSpec& rig,
     m.ecc_p_phase = pert.pinion.eccentricity_phase_rad;
     m.ecc_w = pert.wheel.eccentricity_m;
     m.ecc_w_phase = pert.wheel.eccentricity_phase_rad;
+    m.alpha_w = g.working_pressure_angle_rad;
+    m.inv_sin_alpha_w = 1.0 / std::sin(g.working_pressure_angle_rad);
     for (const auto& w : g.warnings) model.warnings.push_back(m.name + ": " + w);
     model.meshes.push_back(std::move(m));
   }

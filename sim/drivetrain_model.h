@@ -22,7 +22,11 @@ struct ToothDeviations {
   std::vector<double> wear_m;           ///< Uniform wear depth [m].
   std::vector<double> stiffness_scale;  ///< Multiplies the pair stiffness [-], >= 0.
   std::vector<double> width_loss;       ///< Fraction of face width without contact [-].
-  double eccentricity_m{0.0};           ///< Runout e, as e sin(θ + φ) along the LOA [m].
+  /// Runout e of the gear centre, a vector of length e turning with the gear: its component
+  /// along the LOA, e sin(θ + φ), enters as a deviation; the centre-distance change it causes,
+  /// Δa = e cos(θ + φ − α_w), moves the start of contact (the mating tip) by Δa / sin α_w along
+  /// the LOA, so the contact ratio and the double-contact share vary once per revolution.
+  double eccentricity_m{0.0};           ///< e [m].
   double eccentricity_phase_rad{0.0};   ///< φ [rad].
 };
 /// What the fault layer fills for one mesh (zero by default = no fault).
@@ -60,6 +64,7 @@ struct MeshElement {
   std::vector<double> dev_p, dev_w, prof_p, prof_w, lead_p, lead_w, scale_p, scale_w, loss_p,
       loss_w;   ///< Per tooth, filled (zeros / ones) from MeshPerturbation.
   double ecc_p{}, ecc_p_phase{}, ecc_w{}, ecc_w_phase{};
+  double alpha_w{}, inv_sin_alpha_w{};   ///< Working transverse pressure angle α_w, 1/sin α_w.
 };
 struct BearingElement {
   std::string name;

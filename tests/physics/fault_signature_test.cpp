@@ -143,5 +143,51 @@ TEST(FaultSignatureTest, BrokenToothGivesOneImpulsePerPinionRevolutionAtItsAngle
   }
 }
 
+// |DFT| of a signal at frequency f (mean removed), 2/N-normalised: a sinusoid's amplitude
+double AmplitudeAt(const Signal& s, double f) {
+  double mean = 0.0;
+  for (double v : s.samples) mean += v / s.samples.size();
+  std::complex<double> acc = 0.0;
+  for (std::size_t i = 0; i < s.samples.size(); ++i) {
+    acc += (s.samples[i] - mean) * std::polar(1.0, -2.0 * kPi * f * i / s.sample_rate_hz);
+  }
+  return 2.0 * std::abs(acc) / s.samples.size();
+}
+
+// Runout of the pinion: its centre distance varies as e cos(θ1 + φ − α_w), so the start of
+// contact, the contact ratio and with them the mesh stiffness are modulated once per pinion
+// revolution: sidebands at f_z ± f_1 in the bearing velocity, growing with e (issue #4).
+// Records span a whole number of pinion revolutions (16) so the DFT bins sit on f_1 multiples.
+TEST(FaultSignatureTest, EccentricityRaisesSidebandsAtMeshFrequencyPlusMinusShaftFrequency) {
+  std::vector<double> lower, upper, mesh_line;
+  for (const double e_um : {0.0, 20.0, 40.0}) {
+    FaultList list{kFaultsSchema, {}};
+    if (e_um > 0.0) {
+      list.faults.push_back(
+          {.type = FaultType::kEccentricity, .gear = "stage.pinion", .amount_m = e_um * 1e-6});
+    }
+    const Record r = Simulated(list, 1.0);
+    const Signal& theta = Channel(r, "pinion.angle");
+    const double f1 = (theta.samples.back() - theta.samples.front()) /
+                      ((theta.samples.size() - 1) / theta.sample_rate_hz) / (2.0 * kPi);
+    // trim to 16 whole revolutions
+    Signal v = Channel(r, "A.velocity");
+    v.samples.resize(static_cast<std::size_t>(std::floor(16.0 / f1 * v.sample_rate_hz)));
+    const double fz = kPinionTeeth * f1;
+    lower.push_back(AmplitudeAt(v, fz - f1));
+    upper.push_back(AmplitudeAt(v, fz + f1));
+    mesh_line.push_back(AmplitudeAt(v, fz));
+  }
+  // measured (A.velocity, m/s): lower + upper 2.2e-7 (healthy), 4.1e-6 (20 µm), 7.5e-6 (40 µm);
+  // with the runout only along the LOA (no centre-distance term) 8.5e-7 and 1.4e-6 instead
+  for (int i = 1; i < 3; ++i) {
+    EXPECT_GT(lower[i] + upper[i], 1.5 * (lower[i - 1] + upper[i - 1]))
+        << "step " << i << ": " << lower[i] << " + " << upper[i];
+  }
+  EXPECT_GT(lower[1] + upper[1], 5.0 * (lower[0] + upper[0]));
+  // the mesh line itself stays (within 2 %): the runout modulates it, it does not replace it
+  EXPECT_NEAR(mesh_line[2], mesh_line[0], 0.02 * mesh_line[0]);
+}
+
 }  // namespace
 }  // namespace gearsim::faults
