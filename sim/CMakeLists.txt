@@ -7,6 +7,7 @@ gearsim_module(sim
   mesh_stiffness.cpp
   drivetrain_spec.cpp
   drivetrain_model.cpp
+  flank_table.cpp
   simulate.cpp
   modes.cpp
   simulation_spec.cpp

@@ -45,6 +45,38 @@ std::vector<double> PerTooth(const std::vector<double>& v, int n, double fill,
   return v;
 }
 
+// copies one gear's flank tables into the mesh, one row per slice (the face cell that holds
+// the slice centre), shared tables once; `offsets` gets each tooth's start (−1 = none)
+void AssembleFlank(const FlankTables& t, int teeth, const std::string& path, MeshElement& m,
+                   std::vector<int>& offsets) {
+  Validate(t, teeth, path);
+  offsets.assign(teeth, -1);
+  if (t.empty()) return;
+  GEARSIM_CHECK_FIELD(!m.has_flank || t.profile_points == m.flank_points, path,
+                      "profile_points", t.profile_points, "",
+                      StrCat("must equal the mating gear's (", m.flank_points, ")"));
+  m.has_flank = true;
+  m.flank_points = t.profile_points;
+  const int nu = t.profile_points, ny = t.face_cells;
+  std::vector<int> start(t.num_tables(), -1);
+  for (int i = 0; i < teeth; ++i) {
+    const int k = t.tooth_table[i];
+    if (k < 0) continue;
+    if (start[k] < 0) {
+      start[k] = static_cast<int>(m.flank_dev.size());
+      for (double yf : m.slice_y_frac) {
+        const int cell = std::clamp(static_cast<int>(yf * ny), 0, ny - 1);
+        const auto from = static_cast<std::ptrdiff_t>(k * ny + cell) * nu;
+        m.flank_dev.insert(m.flank_dev.end(), t.deviation_m.begin() + from,
+                           t.deviation_m.begin() + from + nu);
+        m.flank_contact.insert(m.flank_contact.end(), t.contact.begin() + from,
+                               t.contact.begin() + from + nu);
+      }
+    }
+    offsets[i] = start[k];
+  }
+}
+
 // the mesh kernel: adds generalised forces to `f` (may be null), returns totals
 struct MeshTotals {
   double force{}, delta{}, stiffness{}, potential{}, dissipated{};
@@ -99,8 +131,29 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
                                     : m.proj * m.curve.Eval(s) * m.slices[j].width_m;
       k *= m.scale_p[ip] * m.scale_w[iw];
       const double u = (2.0 * s - m.s_a - m.s_e) / (m.s_e - m.s_a);
-      const double e = m.dev_p[ip] + m.dev_w[iw] + 0.5 * u * (m.prof_p[ip] + m.prof_w[iw]) +
-                       (yf - 0.5) * (m.lead_p[ip] + m.lead_w[iw]) + ecc;
+      double e = m.dev_p[ip] + m.dev_w[iw] + 0.5 * u * (m.prof_p[ip] + m.prof_w[iw]) +
+                 (yf - 0.5) * (m.lead_p[ip] + m.lead_w[iw]) + ecc;
+      if (m.has_flank) {
+        // flank tables in each gear's own profile coordinate: u for the pinion, −u for the
+        // wheel (sim/flank_table.h); deviations add, contact factors scale the stiffness
+        const int tp = m.flank_p[ip], tw = m.flank_w[iw];
+        if (tp >= 0 || tw >= 0) {
+          const int np = m.flank_points;
+          double c = 1.0;
+          if (tp >= 0) {
+            const int o = tp + j * np;
+            e += InterpolateProfile(m.flank_dev.data() + o, np, u);
+            c *= InterpolateProfile(m.flank_contact.data() + o, np, u);
+          }
+          if (tw >= 0) {
+            const int o = tw + j * np;
+            e += InterpolateProfile(m.flank_dev.data() + o, np, -u);
+            c *= InterpolateProfile(m.flank_contact.data() + o, np, -u);
+          }
+          if (c <= 0.0) continue;
+          k *= c;
+        }
+      }
       const double d = r.delta - e;
       double fp = 0.0, del = 0.0;
       if (d > 0.0) {
@@ -626,6 +679,8 @@ Model Assemble(const GearboxSpec& gearbox, const RigSpec& rig,
     m.scale_w = PerTooth(pert.wheel.stiffness_scale, m.z2, 1.0, pp + ".wheel", "stiffness_scale");
     m.loss_p = PerTooth(pert.pinion.width_loss, m.z1, 0.0, pp + ".pinion", "width_loss");
     m.loss_w = PerTooth(pert.wheel.width_loss, m.z2, 0.0, pp + ".wheel", "width_loss");
+    AssembleFlank(pert.pinion.flank, m.z1, pp + ".pinion.flank", m, m.flank_p);
+    AssembleFlank(pert.wheel.flank, m.z2, pp + ".wheel.flank", m, m.flank_w);
     m.ecc_p = pert.pinion.eccentricity_m;
     m.ecc_p_phase = pert.pinion.eccentricity_phase_rad;
     m.ecc_w = pert.wheel.eccentricity_m;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sim/drivetrain_spec.h"
+#include "sim/flank_table.h"
 #include "sim/gearbox_spec.h"
 #include "sim/mesh_stiffness.h"
 
@@ -23,6 +24,7 @@ struct ToothDeviations {
   std::vector<double> width_loss;       ///< Fraction of face width without contact [-].
   double eccentricity_m{0.0};           ///< Runout e, as e sin(θ + φ) along the LOA [m].
   double eccentricity_phase_rad{0.0};   ///< φ [rad].
+  FlankTables flank;                    ///< Per-tooth roll × face tables (sim/flank_table.h).
 };
 /// What the fault layer fills for one mesh (zero by default = no fault).
 struct MeshPerturbation {
@@ -59,6 +61,13 @@ struct MeshElement {
   std::vector<double> dev_p, dev_w, prof_p, prof_w, lead_p, lead_w, scale_p, scale_w, loss_p,
       loss_w;   ///< Per tooth, filled (zeros / ones) from MeshPerturbation.
   double ecc_p{}, ecc_p_phase{}, ecc_w{}, ecc_w_phase{};
+  /// Flank tables (sim/flank_table.h) resampled per slice: a tooth's table starts at offset
+  /// flank_p[t] / flank_w[t] (−1 = none) in flank_dev / flank_contact, slice j at
+  /// + j·flank_points; all empty and has_flank false when no tooth has a table.
+  bool has_flank{false};
+  int flank_points{};
+  std::vector<int> flank_p, flank_w;
+  std::vector<double> flank_dev, flank_contact;
 };
 struct BearingElement {
   std::string name;

@@ -53,7 +53,7 @@ gearsim_add_test(NAME gearsim_dsp_tests
 
 # ---- drivetrain model (issue #3) ----
 gearsim_add_test(NAME gearsim_drivetrain_tests
-  SOURCES sim/drivetrain_test.cpp sim/modes_test.cpp
+  SOURCES sim/drivetrain_test.cpp sim/modes_test.cpp sim/flank_table_test.cpp
   LIBS gearsim::sim)
 gearsim_add_test(NAME gearsim_physics_tests
   SOURCES physics/single_stage_test.cpp physics/fzg_rig_test.cpp physics/resonance_test.cpp

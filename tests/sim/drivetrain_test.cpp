@@ -10,42 +10,14 @@
 #include "common/error.h"
 #include "sim/drivetrain_model.h"
 #include "sim/simulate.h"
-#include "tests/support/pairs.h"
+#include "tests/support/rigs.h"
 
 namespace gearsim::sim {
 namespace {
 
 using ::testing::HasSubstr;
 
-// two gear bodies, a constant-torque motor on the pinion, a constant brake on the wheel
-GearboxSpec TwoGearBox(double constant_k, double pinion_torque, double brake_torque) {
-  GearboxSpec g;
-  g.name = "two-gear";
-  g.pairs.push_back(testing_support::StandardSpurPair(20, 40, 3.0, 20.0));
-  RigSpec r;
-  r.name = "two-gear";
-  r.bodies = {{"pinion", 1.0e-3, 0.0, 0.0}, {"wheel", 4.0e-3, 0.0, 0.0}};
-  MeshSpec m;
-  m.name = "mesh";
-  m.pair = "test";
-  m.pinion = "pinion";
-  m.wheel = "wheel";
-  m.friction_coefficient = 0.0;
-  m.constant_stiffness_n_per_m = constant_k;
-  m.damping_a = 0.1;  // k_z = 0.1 at every speed (the floor of eq. 2)
-  m.damping_b = 0.0;
-  r.meshes = {m};
-  r.motor.body = "pinion";
-  r.motor.model = MotorModel::kConstantTorque;
-  r.motor.torque_n_m = pinion_torque;
-  if (brake_torque > 0) {
-    r.load.body = "wheel";
-    r.load.law = LoadLaw::kConstant;
-    r.load.torque_n_m = brake_torque;
-  }
-  g.rigs = {r};
-  return g;
-}
+using testing_support::TwoGearBox;
 
 double Channel(const Model& model, std::span<const double> x, const std::string& name) {
   Workspace ws = MakeWorkspace(model);
