@@ -20,14 +20,28 @@ enum class FaultType {
   kCrack,         ///< root crack: depth, angle, extent across the face
   kChip,          ///< chipped tooth: fraction of the face width lost
   kBrokenTooth,   ///< the whole tooth lost: no contact
-  kWear,          ///< uniform wear depth
+  kWear,          ///< wear depth: uniform, or following sliding × load (Archard)
   kEccentricity,  ///< gear runout: the centre moves with rotation (once-per-rev modulation)
+  kSpall,         ///< pit on the flank: centre, length along the profile, width, depth
+  kProfileForm,   ///< profile form deviation f_fα (convex) and/or waviness along the profile
+  kTipRelief,     ///< tip relief C_α over a roll length from the tip (linear or parabolic)
+  kRootRelief,    ///< root relief from the start of the active profile
+  kCrowning,      ///< lead crowning C_β, parabolic across the face
 };
 inline constexpr EnumName<FaultType> kFaultTypeNames[] = {
     {FaultType::kPitch, "pitch"},          {FaultType::kProfileSlope, "profile_slope"},
     {FaultType::kLeadSlope, "lead_slope"}, {FaultType::kCrack, "crack"},
     {FaultType::kChip, "chip"},            {FaultType::kBrokenTooth, "broken_tooth"},
-    {FaultType::kWear, "wear"},            {FaultType::kEccentricity, "eccentricity"}};
+    {FaultType::kWear, "wear"},            {FaultType::kEccentricity, "eccentricity"},
+    {FaultType::kSpall, "spall"},          {FaultType::kProfileForm, "profile_form"},
+    {FaultType::kTipRelief, "tip_relief"}, {FaultType::kRootRelief, "root_relief"},
+    {FaultType::kCrowning, "crowning"}};
+
+/// Shape of wear (uniform | archard) and of a relief (linear | parabolic).
+enum class FaultShape { kUniform, kArchard, kLinear, kParabolic };
+inline constexpr EnumName<FaultShape> kFaultShapeNames[] = {
+    {FaultShape::kUniform, "uniform"}, {FaultShape::kArchard, "archard"},
+    {FaultShape::kLinear, "linear"},   {FaultShape::kParabolic, "parabolic"}};
 
 enum class Iso1328EditionName { k1995, k2013 };
 inline constexpr EnumName<Iso1328EditionName> kEditionNames[] = {
@@ -38,7 +52,8 @@ inline constexpr EnumName<Iso1328EditionName> kEditionNames[] = {
 struct FaultSpec {
   FaultType type{FaultType::kPitch};
   std::string gear{};               ///< "<pair>.pinion" or "<pair>.wheel".
-  std::vector<int> teeth{};         ///< Affected teeth, 0…z−1 (crack, chip, broken: required).
+  std::vector<int> teeth{};         ///< Affected teeth, 0…z−1 (crack, chip, broken, spall:
+                                    ///< required; the others: all teeth when empty).
 
   // pitch
   int grade{0};                     ///< ISO 1328 grade; 0 with `single_pitch_um` = explicit.
@@ -48,9 +63,11 @@ struct FaultSpec {
   double total_utilisation{1.0};    ///< F_p / F_p,tol [-], (0, 1].
   std::vector<double> single_pitch_m{};///< Explicit single pitch deviations, one per tooth [m].
 
-  // profile_slope, lead_slope, wear, eccentricity
-  double amount_m{0.0};             ///< f_Hα, f_Hβ, wear depth or runout amplitude [m].
-  double phase_rad{0.0};            ///< eccentricity phase φ [rad].
+  // profile_slope, lead_slope, wear, eccentricity, profile_form, reliefs, crowning
+  double amount_m{0.0};             ///< f_Hα, f_Hβ, wear depth (max for archard), runout, f_fα,
+                                    ///< C_α or C_β [m].
+  double phase_rad{0.0};            ///< eccentricity or waviness phase φ [rad].
+  FaultShape shape{FaultShape::kUniform};  ///< wear: uniform|archard; relief: linear|parabolic.
 
   // crack
   double depth_m{0.0};              ///< Crack depth q [m].
@@ -59,6 +76,21 @@ struct FaultSpec {
 
   // chip
   double width_fraction{0.0};       ///< Fraction of the face width lost [-], [0, 1].
+  double height_fraction{1.0};      ///< Fraction of the tooth height lost from the tip [-].
+
+  // spall (pit)
+  double center_diameter_m{0.0};    ///< Diameter of the pit centre on the flank [m].
+  double face_center_fraction{0.5}; ///< Pit centre across the face, y/b [-], [0, 1].
+  double length_m{0.0};             ///< Pit length along the profile (flank arc) [m].
+  double width_m{0.0};              ///< Pit width across the face [m].
+  double pit_depth_m{0.0};          ///< Pit depth [m].
+
+  // tip_relief, root_relief
+  double roll_length_m{0.0};        ///< Relief length along the line of action [m].
+
+  // profile_form
+  double waviness_m{0.0};           ///< Waviness amplitude [m], >= 0.
+  double waves{0.0};                ///< Waves over the active profile [-].
 
   bool operator==(const FaultSpec&) const = default;
 
@@ -79,6 +111,16 @@ struct FaultSpec {
     a.Optional("angle_deg", angle_rad, units::kDeg);
     a.Optional("extent", extent);
     a.Optional("width_fraction", width_fraction);
+    a.Optional("height_fraction", height_fraction);
+    a.Optional("shape", shape, kFaultShapeNames);
+    a.Optional("center_diameter_mm", center_diameter_m, units::kMm);
+    a.Optional("face_center_fraction", face_center_fraction);
+    a.Optional("length_mm", length_m, units::kMm);
+    a.Optional("width_mm", width_m, units::kMm);
+    a.Optional("depth_um", pit_depth_m, units::kUm);
+    a.Optional("roll_length_mm", roll_length_m, units::kMm);
+    a.Optional("waviness_um", waviness_m, units::kUm);
+    a.Optional("waves", waves);
   }
 };
 

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "common/check.h"
+#include "faults/flank_faults.h"
 #include "faults/iso1328.h"
 #include "sim/gear_geometry.h"
 #include "sim/tooth_stiffness.h"
@@ -45,8 +46,17 @@ bool UsesTeeth(FaultType t) {
   return t != FaultType::kPitch && t != FaultType::kEccentricity;
 }
 bool NeedsTeeth(FaultType t) {
-  return t == FaultType::kCrack || t == FaultType::kChip || t == FaultType::kBrokenTooth;
+  return t == FaultType::kCrack || t == FaultType::kChip || t == FaultType::kBrokenTooth ||
+         t == FaultType::kSpall;
 }
+bool IsRelief(FaultType t) { return t == FaultType::kTipRelief || t == FaultType::kRootRelief; }
+
+std::string_view ShapeName(FaultShape s) {
+  return NameOf(s, std::span<const EnumName<FaultShape>>(kFaultShapeNames));
+}
+
+// diameter [m] of the point at u_own on the gear's active flank
+double DiameterAt(const FlankFrame& frame, double u_own) { return 2.0 * frame.RadiusAt(u_own); }
 
 // a field the fault type does not use must keep its default
 template <class T>
@@ -89,10 +99,29 @@ void ValidateFault(const FaultSpec& f, const sim::GearboxSpec& box, const std::s
   Unused(t == FaultType::kPitch, f.single_pitch_m, d.single_pitch_m, path, "single_pitch_um",
          "(a list)", "um", t);
   const bool amount = t == FaultType::kProfileSlope || t == FaultType::kLeadSlope ||
-                      t == FaultType::kWear || t == FaultType::kEccentricity;
+                      t == FaultType::kWear || t == FaultType::kEccentricity ||
+                      t == FaultType::kProfileForm || IsRelief(t) || t == FaultType::kCrowning;
   Unused(amount, f.amount_m, d.amount_m, path, "amount_um", ValueText(f.amount_m / kUm), "um", t);
-  Unused(t == FaultType::kEccentricity, f.phase_rad, d.phase_rad, path, "phase_deg",
-         ValueText(f.phase_rad / kDeg), "deg", t);
+  Unused(t == FaultType::kEccentricity || t == FaultType::kProfileForm, f.phase_rad, d.phase_rad,
+         path, "phase_deg", ValueText(f.phase_rad / kDeg), "deg", t);
+  Unused(t == FaultType::kWear || IsRelief(t), f.shape, d.shape, path, "shape",
+         ValueText(std::string(ShapeName(f.shape))), "", t);
+  const bool spall = t == FaultType::kSpall;
+  Unused(spall, f.center_diameter_m, d.center_diameter_m, path, "center_diameter_mm",
+         ValueText(f.center_diameter_m / kMm), "mm", t);
+  Unused(spall, f.face_center_fraction, d.face_center_fraction, path, "face_center_fraction",
+         ValueText(f.face_center_fraction), "", t);
+  Unused(spall, f.length_m, d.length_m, path, "length_mm", ValueText(f.length_m / kMm), "mm", t);
+  Unused(spall, f.width_m, d.width_m, path, "width_mm", ValueText(f.width_m / kMm), "mm", t);
+  Unused(spall, f.pit_depth_m, d.pit_depth_m, path, "depth_um", ValueText(f.pit_depth_m / kUm),
+         "um", t);
+  Unused(t == FaultType::kChip, f.height_fraction, d.height_fraction, path, "height_fraction",
+         ValueText(f.height_fraction), "", t);
+  Unused(IsRelief(t), f.roll_length_m, d.roll_length_m, path, "roll_length_mm",
+         ValueText(f.roll_length_m / kMm), "mm", t);
+  Unused(t == FaultType::kProfileForm, f.waviness_m, d.waviness_m, path, "waviness_um",
+         ValueText(f.waviness_m / kUm), "um", t);
+  Unused(t == FaultType::kProfileForm, f.waves, d.waves, path, "waves", ValueText(f.waves), "", t);
   Unused(t == FaultType::kCrack, f.depth_m, d.depth_m, path, "depth_mm",
          ValueText(f.depth_m / kMm), "mm", t);
   Unused(t == FaultType::kCrack, f.angle_rad, d.angle_rad, path, "angle_deg",
@@ -118,6 +147,55 @@ void ValidateFault(const FaultSpec& f, const sim::GearboxSpec& box, const std::s
     case FaultType::kWear:
       GEARSIM_CHECK_FIELD(f.amount_m >= 0.0, path, "amount_um", f.amount_m / kUm, "um",
                           "wear depth must be >= 0");
+      GEARSIM_CHECK_FIELD(f.shape == FaultShape::kUniform || f.shape == FaultShape::kArchard, path,
+                          "shape", std::string(ShapeName(f.shape)), "",
+                          "a wear shape is uniform or archard");
+      break;
+    case FaultType::kSpall: {
+      GEARSIM_CHECK_FIELD(f.pit_depth_m >= 0.0, path, "depth_um", f.pit_depth_m / kUm, "um",
+                          "must be >= 0");
+      GEARSIM_CHECK_FIELD(f.length_m >= 0.0, path, "length_mm", f.length_m / kMm, "mm",
+                          "must be >= 0");
+      GEARSIM_CHECK_FIELD(f.width_m >= 0.0, path, "width_mm", f.width_m / kMm, "mm",
+                          "must be >= 0");
+      GEARSIM_CHECK_FIELD(f.face_center_fraction >= 0.0 && f.face_center_fraction <= 1.0, path,
+                          "face_center_fraction", f.face_center_fraction, "",
+                          "the pit centre must lie on the face: y/b in [0, 1]");
+      const FlankFrame frame = MakeFlankFrame(box.pairs[ref.pair], ref.pinion);
+      const double d_lo = DiameterAt(frame, -1.0), d_hi = DiameterAt(frame, 1.0);
+      GEARSIM_CHECK_FIELD(f.center_diameter_m >= d_lo && f.center_diameter_m <= d_hi, path,
+                          "center_diameter_mm", f.center_diameter_m / kMm, "mm",
+                          StrCat("the pit centre must lie on the active flank of ", f.gear, ": ",
+                                 FormatNumber(d_lo / kMm), "…", FormatNumber(d_hi / kMm),
+                                 " mm"));
+      break;
+    }
+    case FaultType::kProfileForm:
+      GEARSIM_CHECK_FIELD(f.waviness_m >= 0.0, path, "waviness_um", f.waviness_m / kUm, "um",
+                          "must be >= 0 (phase_deg sets the sign)");
+      GEARSIM_CHECK_FIELD(f.waves >= 0.0, path, "waves", f.waves, "", "must be >= 0");
+      GEARSIM_CHECK_FIELD(f.waviness_m == 0.0 || f.waves > 0.0, path, "waves", f.waves, "",
+                          "waviness needs the number of waves over the active profile (> 0)");
+      break;
+    case FaultType::kTipRelief:
+    case FaultType::kRootRelief: {
+      GEARSIM_CHECK_FIELD(f.amount_m >= 0.0, path, "amount_um", f.amount_m / kUm, "um",
+                          "relief amount must be >= 0");
+      GEARSIM_CHECK_FIELD(f.shape == FaultShape::kLinear || f.shape == FaultShape::kParabolic,
+                          path, "shape", std::string(ShapeName(f.shape)), "",
+                          "a relief shape is linear or parabolic");
+      const double g_alpha = sim::ComputeGeometry(box.pairs[ref.pair], "").path_of_contact_m;
+      GEARSIM_CHECK_FIELD(f.roll_length_m > 0.0 || f.amount_m == 0.0, path, "roll_length_mm",
+                          f.roll_length_m / kMm, "mm", "must be > 0");
+      GEARSIM_CHECK_FIELD(f.roll_length_m <= g_alpha, path, "roll_length_mm",
+                          f.roll_length_m / kMm, "mm",
+                          StrCat("longer than the path of contact (", FormatNumber(g_alpha / kMm),
+                                 " mm)"));
+      break;
+    }
+    case FaultType::kCrowning:
+      GEARSIM_CHECK_FIELD(f.amount_m >= 0.0, path, "amount_um", f.amount_m / kUm, "um",
+                          "crowning amount must be >= 0");
       break;
     case FaultType::kEccentricity:
       GEARSIM_CHECK_FIELD(f.amount_m >= 0.0, path, "amount_um", f.amount_m / kUm, "um",
@@ -140,6 +218,8 @@ void ValidateFault(const FaultSpec& f, const sim::GearboxSpec& box, const std::s
     case FaultType::kChip:
       GEARSIM_CHECK_FIELD(f.width_fraction >= 0.0 && f.width_fraction <= 1.0, path,
                           "width_fraction", f.width_fraction, "", "must be in [0, 1]");
+      GEARSIM_CHECK_FIELD(f.height_fraction >= 0.0 && f.height_fraction <= 1.0, path,
+                          "height_fraction", f.height_fraction, "", "must be in [0, 1]");
       break;
     case FaultType::kProfileSlope:
     case FaultType::kLeadSlope:
@@ -184,6 +264,50 @@ double CrackStiffnessRatio(const sim::GearPairSpec& pair, bool on_pinion, const 
   return sum;
 }
 
+// one gear's flank tables while faults are added: teeth that shared a table before a fault
+// share the new one too, so a modification on every tooth stays one table
+struct GearFlank {
+  FlankFrame frame;
+  std::vector<FlankGrid> grids;
+  std::vector<int> tooth;  // grid per tooth, −1 = none
+};
+
+void AddToTeeth(GearFlank& gf, const std::vector<int>& teeth, const FaultSpec& f) {
+  std::map<int, int> made;  // grid before → grid after this fault
+  for (int t : teeth) {
+    const int before = gf.tooth[t];
+    auto it = made.find(before);
+    if (it == made.end()) {
+      FlankGrid g = before >= 0 ? gf.grids[before] : NeutralGrid(gf.frame.face_cells);
+      AddFlankFault(f, gf.frame, g);
+      gf.grids.push_back(std::move(g));
+      it = made.emplace(before, static_cast<int>(gf.grids.size()) - 1).first;
+    }
+    gf.tooth[t] = it->second;
+  }
+}
+
+// the grids still in use, numbered in tooth order
+sim::FlankTables Finish(const GearFlank& gf) {
+  sim::FlankTables t{.profile_points = kFlankProfilePoints,
+                     .face_cells = gf.frame.face_cells,
+                     .tooth_table = std::vector<int>(gf.tooth.size(), -1)};
+  std::map<int, int> index;
+  for (std::size_t i = 0; i < gf.tooth.size(); ++i) {
+    const int g = gf.tooth[i];
+    if (g < 0) continue;
+    auto it = index.find(g);
+    if (it == index.end()) {
+      it = index.emplace(g, static_cast<int>(index.size())).first;
+      const FlankGrid& grid = gf.grids[g];
+      t.deviation_m.insert(t.deviation_m.end(), grid.deviation_m.begin(), grid.deviation_m.end());
+      t.contact.insert(t.contact.end(), grid.contact.begin(), grid.contact.end());
+    }
+    t.tooth_table[i] = it->second;
+  }
+  return t;
+}
+
 }  // namespace
 
 void Validate(const FaultList& list, const sim::GearboxSpec& gearbox) {
@@ -197,6 +321,7 @@ void Validate(const FaultList& list, const sim::GearboxSpec& gearbox) {
 FaultedPairs ToPerturbations(const FaultList& list, const sim::GearboxSpec& gearbox) {
   Validate(list, gearbox);
   FaultedPairs out;
+  std::map<std::pair<std::size_t, bool>, GearFlank> flanks;  // (pair, pinion) → tables
   for (const FaultSpec& f : list.faults) {
     const GearRef ref = ResolveGear(f.gear, gearbox, "");
     const sim::GearPairSpec& pair = gearbox.pairs[ref.pair];
@@ -205,6 +330,15 @@ FaultedPairs ToPerturbations(const FaultList& list, const sim::GearboxSpec& gear
     sim::MeshPerturbation& mp = out.by_pair[pair.name];
     sim::ToothDeviations& dev = ref.pinion ? mp.pinion : mp.wheel;
     out.labels.push_back(Label(f));
+    if (IsFlankFault(f)) {
+      auto it = flanks.find({ref.pair, ref.pinion});
+      if (it == flanks.end()) {
+        GearFlank gf{MakeFlankFrame(pair, ref.pinion), {}, std::vector<int>(z, -1)};
+        it = flanks.emplace(std::make_pair(ref.pair, ref.pinion), std::move(gf)).first;
+      }
+      AddToTeeth(it->second, TeethOf(f, z), f);
+      continue;
+    }
     switch (f.type) {
       case FaultType::kPitch: {
         const sim::PairGeometry g = sim::ComputeGeometry(pair, "");
@@ -234,8 +368,15 @@ FaultedPairs ToPerturbations(const FaultList& list, const sim::GearboxSpec& gear
       case FaultType::kLeadSlope:
         for (int k : TeethOf(f, z)) Sized(dev.lead_slope_m, z, 0.0)[k] += f.amount_m;
         break;
-      case FaultType::kWear:
+      case FaultType::kWear:  // uniform (archard: a flank table)
         for (int k : TeethOf(f, z)) Sized(dev.wear_m, z, 0.0)[k] += f.amount_m;
+        break;
+      case FaultType::kChip:  // zero severity (otherwise a flank table)
+      case FaultType::kSpall:
+      case FaultType::kProfileForm:
+      case FaultType::kTipRelief:
+      case FaultType::kRootRelief:
+      case FaultType::kCrowning:
         break;
       case FaultType::kCrack: {
         const double ratio = f.depth_m > 0.0 ? CrackStiffnessRatio(pair, ref.pinion, f) : 1.0;
@@ -243,12 +384,6 @@ FaultedPairs ToPerturbations(const FaultList& list, const sim::GearboxSpec& gear
         for (int k : f.teeth) Sized(dev.stiffness_scale, z, 1.0)[k] *= scale;
         break;
       }
-      case FaultType::kChip:
-        for (int k : f.teeth) {
-          double& loss = Sized(dev.width_loss, z, 0.0)[k];
-          loss = std::max(loss, f.width_fraction);
-        }
-        break;
       case FaultType::kBrokenTooth:
         for (int k : f.teeth) Sized(dev.width_loss, z, 0.0)[k] = 1.0;
         break;
@@ -257,6 +392,10 @@ FaultedPairs ToPerturbations(const FaultList& list, const sim::GearboxSpec& gear
         dev.eccentricity_phase_rad = f.phase_rad;
         break;
     }
+  }
+  for (const auto& [key, gf] : flanks) {
+    sim::MeshPerturbation& mp = out.by_pair[gearbox.pairs[key.first].name];
+    (key.second ? mp.pinion : mp.wheel).flank = Finish(gf);
   }
   if (out.labels.empty()) out.labels.push_back("healthy");
   return out;
@@ -293,8 +432,31 @@ std::string Label(const FaultSpec& f) {
       break;
     case FaultType::kProfileSlope:
     case FaultType::kLeadSlope:
+    case FaultType::kCrowning:
+      num("amount_um", f.amount_m / kUm);
+      break;
     case FaultType::kWear:
       num("amount_um", f.amount_m / kUm);
+      if (f.shape != FaultShape::kUniform) s += StrCat(" shape=", ShapeName(f.shape));
+      break;
+    case FaultType::kSpall:
+      num("center_diameter_mm", f.center_diameter_m / kMm);
+      num("face_center_fraction", f.face_center_fraction);
+      num("length_mm", f.length_m / kMm);
+      num("width_mm", f.width_m / kMm);
+      num("depth_um", f.pit_depth_m / kUm);
+      break;
+    case FaultType::kProfileForm:
+      num("amount_um", f.amount_m / kUm);
+      num("waviness_um", f.waviness_m / kUm);
+      num("waves", f.waves);
+      num("phase_deg", f.phase_rad / kDeg);
+      break;
+    case FaultType::kTipRelief:
+    case FaultType::kRootRelief:
+      num("amount_um", f.amount_m / kUm);
+      num("roll_length_mm", f.roll_length_m / kMm);
+      s += StrCat(" shape=", ShapeName(f.shape));
       break;
     case FaultType::kEccentricity:
       num("amount_um", f.amount_m / kUm);
@@ -307,6 +469,7 @@ std::string Label(const FaultSpec& f) {
       break;
     case FaultType::kChip:
       num("width_fraction", f.width_fraction);
+      if (f.height_fraction != 1.0) num("height_fraction", f.height_fraction);
       break;
     case FaultType::kBrokenTooth:
       break;

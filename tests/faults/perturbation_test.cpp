@@ -101,8 +101,13 @@ TEST(FaultsTest, LocalFaultsTouchOnlyTheirTeeth) {
   const FaultedPairs p = ToPerturbations(list, Fzg());
   const auto& mp = p.by_pair.at("test");
   for (int k = 0; k < 24; ++k) EXPECT_EQ(mp.wheel.width_loss.at(k), k == 5 ? 1.0 : 0.0);
+  // the chip is a flank table shared by teeth 2 and 9: 30 % of the face width without contact
+  // (the spur pair has one slice) over the whole profile
+  const sim::FlankTables& chip = mp.pinion.flank;
+  ASSERT_EQ(chip.num_tables(), 1);
+  for (double c : chip.contact) EXPECT_NEAR(c, 0.7, 1e-15);
   for (int k = 0; k < 16; ++k) {
-    EXPECT_EQ(mp.pinion.width_loss.at(k), (k == 2 || k == 9) ? 0.3 : 0.0);
+    EXPECT_EQ(chip.tooth_table.at(k), (k == 2 || k == 9) ? 0 : -1);
     EXPECT_EQ(mp.pinion.stiffness_scale.at(k) < 1.0, k == 4);
   }
   EXPECT_EQ(p.labels.size(), 3u);
