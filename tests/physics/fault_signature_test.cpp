@@ -3,11 +3,14 @@
 // faults enter only as MeshPerturbation data (faults/perturbation.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <optional>
 
 #include "datasets/config.h"
+#include "faults/flank_faults.h"
 #include "faults/perturbation.h"
 #include "sim/drivetrain_model.h"
 #include "sim/gear_geometry.h"
@@ -63,7 +66,19 @@ TEST(FaultSignatureTest, ZeroSeverityOfEveryTypeIsBitIdenticalToHealthy) {
                   {.type = FaultType::kCrack, .gear = "stage.pinion", .teeth = {3}},
                   {.type = FaultType::kChip, .gear = "stage.pinion", .teeth = {3}},
                   {.type = FaultType::kWear, .gear = "stage.wheel"},
-                  {.type = FaultType::kEccentricity, .gear = "stage.wheel"}}};
+                  {.type = FaultType::kEccentricity, .gear = "stage.wheel"},
+                  {.type = FaultType::kSpall, .gear = "stage.pinion", .teeth = {3},
+                   .center_diameter_m = 52e-3, .length_m = 2e-3, .width_m = 5e-3},
+                  {.type = FaultType::kChip, .gear = "stage.wheel", .teeth = {3},
+                   .width_fraction = 0.5, .height_fraction = 0.0},
+                  {.type = FaultType::kWear, .gear = "stage.pinion",
+                   .shape = FaultShape::kArchard},
+                  {.type = FaultType::kProfileForm, .gear = "stage.pinion", .waves = 3},
+                  {.type = FaultType::kTipRelief, .gear = "stage.wheel",
+                   .shape = FaultShape::kLinear, .roll_length_m = 2e-3},
+                  {.type = FaultType::kRootRelief, .gear = "stage.pinion",
+                   .shape = FaultShape::kParabolic},
+                  {.type = FaultType::kCrowning, .gear = "stage.wheel"}}};
   const Record healthy = Simulated({}, 0.02);
   const Record faulted = Simulated(zero, 0.02);
   ASSERT_EQ(healthy.channels.size(), faulted.channels.size());
@@ -141,6 +156,184 @@ TEST(FaultSignatureTest, BrokenToothGivesOneImpulsePerPinionRevolutionAtItsAngle
     EXPECT_GE(a, 5 * pitch);
     EXPECT_LE(a, (5 + EpsAlpha()) * pitch);
   }
+}
+
+// ---- faults local on the flank (faults/flank_faults.h) ----
+
+// u (the pinion's own profile coordinate) of pinion tooth `tooth`'s contact at θ1, or nothing
+// while it is out of mesh: s = s_A + mod(r_b1 θ1 − tooth·p_bt, z1 p_bt) (sim/conventions.h)
+std::optional<double> ToothU(const sim::PairGeometry& g, double theta1, int tooth) {
+  const double rb1 = 0.5 * g.pinion.base_diameter_m, pbt = g.transverse_base_pitch_m;
+  double rel = std::fmod(rb1 * theta1 - tooth * pbt, kPinionTeeth * pbt);
+  if (rel < 0) rel += kPinionTeeth * pbt;
+  const double s = g.s_a_m + rel;
+  if (s > g.s_e_m) return std::nullopt;
+  return (2.0 * s - g.s_a_m - g.s_e_m) / g.path_of_contact_m;
+}
+
+// one pair's stiffness at u on the healthy curve [N/m]
+double PairStiffness(const sim::StiffnessReport& rep, double u) {
+  const sim::PairGeometry& g = rep.geometry;
+  const double s = g.s_a_m + 0.5 * (u + 1.0) * g.path_of_contact_m;
+  return rep.model.projection * rep.model.curve.Eval(s) * rep.model.slices[0].width_m;
+}
+
+// The mesh stiffness channel equals the healthy k(θ1) except while `tooth` is in mesh inside
+// the roll window [u0, u1]; there (inner part) the tooth pair keeps `kept` of its stiffness.
+// Two node intervals (Δu = 0.01) either side of the window are left out: a node's value is
+// the covered fraction of its ±Δu/2 interval, linearly interpolated between nodes.
+void ExpectStiffnessChangedOnlyInWindow(const Record& r, int tooth, double u0, double u1,
+                                        double kept) {
+  const sim::StiffnessReport healthy = sim::BuildStiffness(Box().pairs.at(0), "pairs[0]");
+  const Signal& k = Channel(r, "mesh.stiffness");
+  const Signal& theta = Channel(r, "pinion.angle");
+  const double du = 2.0 * 2.0 / (kFlankProfilePoints - 1);
+  int inside = 0;
+  for (std::size_t i = 0; i < k.samples.size(); ++i) {
+    const double expected = healthy.model.Stiffness(theta.samples[i]);
+    const std::optional<double> u = ToothU(healthy.geometry, theta.samples[i], tooth);
+    if (!u || *u < u0 - du || *u > u1 + du) {
+      EXPECT_NEAR(k.samples[i], expected, 1e-9 * expected) << "t index " << i;
+    } else if (*u > u0 + du && *u < u1 - du) {
+      const double want = expected - (1.0 - kept) * PairStiffness(healthy, *u);
+      EXPECT_NEAR(k.samples[i], want, 1e-9 * expected) << "u = " << *u;
+      ++inside;
+    }
+  }
+  EXPECT_GT(inside, 5);
+}
+
+TEST(FaultSignatureTest, SpallSoftensItsToothOnlyInItsRollWindow) {
+  const FlankFrame frame = MakeFlankFrame(Box().pairs.at(0), true);
+  // pit centred at u_own = 0.3, 2 mm along the flank, half the 20 mm face, 30 µm deep (deeper
+  // than the ~3 µm deflection: the pitted half carries nothing)
+  FaultSpec spall{.type = FaultType::kSpall, .gear = "stage.pinion", .teeth = {3},
+                  .center_diameter_m = 2.0 * frame.RadiusAt(0.3), .length_m = 2e-3,
+                  .width_m = 10e-3, .pit_depth_m = 30e-6};
+  // the window by hand: flank arc S = ρ²/(2 r_b), S_c ± 1 mm
+  const double rb = frame.base_radius_m, rho_c = frame.RollAt(0.3);
+  const double arc = rho_c * rho_c / (2 * rb);
+  const double u0 = frame.UAt(std::sqrt(2 * rb * (arc - 1e-3)));
+  const double u1 = frame.UAt(std::sqrt(2 * rb * (arc + 1e-3)));
+  ASSERT_LT(u0, 0.3);
+  ASSERT_GT(u1, 0.3);
+  const Record r = Simulated({kFaultsSchema, {spall}}, 0.07);
+  ExpectStiffnessChangedOnlyInWindow(r, 3, u0, u1, 0.5);
+}
+
+TEST(FaultSignatureTest, ChippedTipRemovesItsToothAboveTheChippedDiameterOnly) {
+  const FlankFrame frame = MakeFlankFrame(Box().pairs.at(0), true);
+  const sim::GearGeometry& p = frame.geometry.pinion;
+  FaultSpec chip{.type = FaultType::kChip, .gear = "stage.pinion", .teeth = {5},
+                 .width_fraction = 1.0, .height_fraction = 0.15};
+  // contact ends at the chipped tip radius r_a − 0.15 (r_a − r_f)
+  const double r = 0.5 * p.tip_diameter_m - 0.15 * 0.5 * (p.tip_diameter_m - p.root_diameter_m);
+  const double u_chip =
+      frame.UAt(std::sqrt(r * r - frame.base_radius_m * frame.base_radius_m));
+  ASSERT_GT(u_chip, -1.0);
+  const Record rec = Simulated({kFaultsSchema, {chip}}, 0.07);
+  ExpectStiffnessChangedOnlyInWindow(rec, 5, u_chip, 1.0 + 1.0, 0.0);
+}
+
+// a chip of the whole height over the whole face is the broken tooth, to the bit
+TEST(FaultSignatureTest, FullChipIsTheBrokenTooth) {
+  FaultSpec chip{.type = FaultType::kChip, .gear = "stage.pinion", .teeth = {5},
+                 .width_fraction = 1.0, .height_fraction = 1.0};
+  FaultSpec broken{.type = FaultType::kBrokenTooth, .gear = "stage.pinion", .teeth = {5}};
+  const Record a = Simulated({kFaultsSchema, {chip}}, 0.02);
+  const Record b = Simulated({kFaultsSchema, {broken}}, 0.02);
+  for (std::size_t i = 0; i < a.channels.size(); ++i) {
+    EXPECT_EQ(a.channels[i].samples, b.channels[i].samples) << a.channels[i].name;
+  }
+}
+
+// amplitude of harmonic h of the mesh order (h·z1 per pinion revolution) of a channel, by the
+// DFT in pinion angle over the whole mesh periods of the record
+double MeshHarmonic(const Record& r, const std::string& name, int h) {
+  const Signal& x = Channel(r, name);
+  const Signal& theta = Channel(r, "pinion.angle");
+  const double pitch = 2.0 * kPi / kPinionTeeth;
+  const double periods = std::floor((theta.samples.back() - theta.samples.front()) / pitch);
+  std::complex<double> sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < x.samples.size(); ++i) {
+    if (theta.samples[i] - theta.samples.front() >= periods * pitch) break;
+    sum += x.samples[i] * std::polar(1.0, -h * kPinionTeeth * theta.samples[i]);
+    ++n;
+  }
+  return 2.0 * std::abs(sum) / static_cast<double>(n);
+}
+
+double PeakToPeak(const Record& r, const std::string& name) {
+  const std::vector<double>& v = Channel(r, name).samples;
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return *hi - *lo;
+}
+
+// uniform wear on every tooth is a rigid offset (no harmonic changes); Archard wear of the same
+// depth is deepest at the ends of the path, where the pairs hand over, and changes the
+// mesh-frequency excitation
+TEST(FaultSignatureTest, ArchardWearChangesTheMeshHarmonicsUniformWearDoesNot) {
+  // below 2 µm: the static solve starts the mesh 2 µm into contact (sim::SolveStatic), and a
+  // uniform deviation beyond that finds no equilibrium today
+  const double amount = 1.5e-6;
+  const Record healthy = Simulated({}, 0.07);
+  const Record uniform = Simulated(
+      {kFaultsSchema, {{.type = FaultType::kWear, .gear = "stage.pinion", .amount_m = amount}}},
+      0.07);
+  const Record archard = Simulated(
+      {kFaultsSchema,
+       {{.type = FaultType::kWear, .gear = "stage.pinion", .amount_m = amount,
+         .shape = FaultShape::kArchard}}},
+      0.07);
+  // the largest change of harmonics 1…3 relative to the healthy fundamental must exceed
+  // `least` (measured: 0.18 for the TE, 0.047 for the force, 1000 rpm lies well below the
+  // mesh resonance, so the force ripple is small)
+  for (const auto& [ch, least] : {std::pair{"mesh.dte", 0.1}, std::pair{"mesh.force", 0.02}}) {
+    const double a0 = MeshHarmonic(healthy, ch, 1);
+    EXPECT_NEAR(MeshHarmonic(uniform, ch, 1), a0, 0.01 * a0) << ch;
+    double change = 0.0;
+    for (int h = 1; h <= 3; ++h) {
+      const double ah = MeshHarmonic(healthy, ch, h);
+      change = std::max(change, std::abs(MeshHarmonic(archard, ch, h) - ah) / a0);
+    }
+    EXPECT_GT(change, least) << ch;
+  }
+}
+
+// Tip relief on both gears, linear, of the single-pair static deflection δ_s = F/k_s over the
+// double-contact length (εα − 1) p_bt. In double contact at ξ ∈ [0, 1] of that length the
+// entering pair (wheel tip) is relieved by C(1 − ξ), the leaving one (pinion tip) by Cξ, so
+// with equal pair stiffness k_s: k(δ − C(1 − ξ)) + k(δ − Cξ) = F → δ = F/(2k_s) + C/2 = δ_s,
+// the single-contact value: the TE no longer steps at pair entry. The PE pair stiffness varies
+// along the path, so the residual is not zero; expect the mesh-frequency TE to fall by half
+// at least, and the force ripple with it.
+TEST(FaultSignatureTest, TipReliefFlattensTheTransmissionErrorAtTheDesignLoad) {
+  const sim::StiffnessReport rep = sim::BuildStiffness(Box().pairs.at(0), "pairs[0]");
+  const sim::PairGeometry& g = rep.geometry;
+  const double t1 = 50.0 * g.pinion.teeth / g.wheel.teeth;  // brake torque to the pinion
+  const double force = t1 / (0.5 * g.pinion.base_diameter_m);
+  const double k_single = PairStiffness(rep, (2.0 * g.s_c_m - g.s_a_m - g.s_e_m) / g.path_of_contact_m);
+  const double c = force / k_single;
+  const double length = (g.eps_alpha - 1.0) * g.transverse_base_pitch_m;
+  FaultList relief{kFaultsSchema,
+                   {{.type = FaultType::kTipRelief, .gear = "stage.pinion", .amount_m = c,
+                     .shape = FaultShape::kLinear, .roll_length_m = length},
+                    {.type = FaultType::kTipRelief, .gear = "stage.wheel", .amount_m = c,
+                     .shape = FaultShape::kLinear, .roll_length_m = length}}};
+  const Record healthy = Simulated({}, 0.07);
+  const Record relieved = Simulated(relief, 0.07);
+  const double a0 = MeshHarmonic(healthy, "mesh.dte", 1);
+  const double a1 = MeshHarmonic(relieved, "mesh.dte", 1);
+  EXPECT_LT(a1, 0.5 * a0) << "healthy " << a0 << " relieved " << a1;  // measured: 0.19
+  // the pair-entry force jump goes with it (measured: 898 N → 44 N peak to peak)
+  EXPECT_LT(PeakToPeak(relieved, "mesh.force"), 0.5 * PeakToPeak(healthy, "mesh.force"));
+  // the mesh sees the sum of both flanks' deviations at each contact point: the pinion's root
+  // meets the wheel's tip, so root relief on both gears is the same modification
+  FaultList roots = relief;
+  for (FaultSpec& f : roots.faults) f.type = FaultType::kRootRelief;
+  // (to the node rounding of the mirrored tables, amplified by the adaptive steps: 1e-3)
+  EXPECT_NEAR(MeshHarmonic(Simulated(roots, 0.07), "mesh.dte", 1), a1, 1e-3 * a1);
 }
 
 }  // namespace
