@@ -131,7 +131,7 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
                                     : m.proj * m.curve.Eval(s) * m.slices[j].width_m;
       k *= m.scale_p[ip] * m.scale_w[iw];
       const double u = (2.0 * s - m.s_a - m.s_e) / (m.s_e - m.s_a);
-      double e = m.dev_p[ip] + m.dev_w[iw] + 0.5 * u * (m.prof_p[ip] + m.prof_w[iw]) +
+      double e = m.dev_p[ip] + m.dev_w[iw] + 0.5 * u * (m.prof_p[ip] - m.prof_w[iw]) +
                  (yf - 0.5) * (m.lead_p[ip] + m.lead_w[iw]) + ecc;
       if (m.has_flank) {
         // flank tables in each gear's own profile coordinate: u for the pinion, −u for the

@@ -17,7 +17,8 @@ namespace gearsim::sim {
 /// Sizes, when given, equal the gear's tooth count.
 struct ToothDeviations {
   std::vector<double> pitch_m;          ///< Cumulative pitch deviation along the LOA [m].
-  std::vector<double> profile_slope_m;  ///< Profile deviation f_Hα: e = f (u/2), u ∈ [−1, 1].
+  std::vector<double> profile_slope_m;  ///< Profile slope f_Hα: e = f (u_own/2), u_own ∈ [−1, 1]
+                                        ///< root → tip of this gear (sim/flank_table.h).
   std::vector<double> lead_slope_m;     ///< Lead deviation f_Hβ: e = f (y/b − 1/2).
   std::vector<double> wear_m;           ///< Uniform wear depth [m].
   std::vector<double> stiffness_scale;  ///< Multiplies the pair stiffness [-], >= 0.

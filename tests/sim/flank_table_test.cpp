@@ -174,6 +174,34 @@ TEST(FlankTableTest, NeutralTablesOnEveryToothAreBitIdenticalToNone) {
   }
 }
 
+// the linear profile slope reads each gear's own coordinate too: f_Hα on a wheel tooth equals a
+// wheel table of e = f u_own/2 (removing material towards the wheel's tip for f > 0)
+TEST(FlankTableTest, ProfileSlopeOfTheWheelIsInItsOwnCoordinate) {
+  const Rig rig;
+  constexpr double kSlope = 4e-6;
+  MeshPerturbation slope;
+  slope.wheel.profile_slope_m.assign(kZ2, 0.0);
+  slope.wheel.profile_slope_m[5] = kSlope;
+  MeshPerturbation table;
+  table.wheel.flank = Window(kZ2, 5, -1.0, 1.0, 0.0, 1.0);
+  for (int k = 0; k < kNodes; ++k) table.wheel.flank.deviation_m[k] = 0.5 * kSlope * ProfileNode(k, kNodes);
+  const Model a = rig.Build(slope), b = rig.Build(table), healthy = rig.Build({});
+  int compared = 0;
+  for (int i = 0; i < kSweep; ++i) {
+    const double th = Theta(i);
+    const std::optional<double> u = PairU(a.meshes[0], th, 5);
+    if (!u) continue;
+    const double f = ForceAt(a, th);
+    EXPECT_NEAR(f, ForceAt(b, th), 1e-9 * f);
+    // near the wheel's tip (pinion root, u → −1) the slope removes material: less force
+    if (*u < -0.5) {
+      EXPECT_LT(f, ForceAt(healthy, th));
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 100);
+}
+
 TEST(FlankTableTest, SharedTablesAreStoredOnce) {
   const Rig rig;
   MeshPerturbation p;
