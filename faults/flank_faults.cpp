@@ -26,6 +26,7 @@ FlankFrame MakeFlankFrame(const sim::GearPairSpec& pair, bool pinion) {
   f.geometry = sim::ComputeGeometry(pair, "");
   f.pinion = pinion;
   f.face_cells = sim::ResolveDefaults(pair).stiffness.slices;
+  f.tooth_model = sim::ToothModelOptionsOf(pair);
   const sim::PairGeometry& g = f.geometry;
   f.base_radius_m = 0.5 * (pinion ? g.pinion : g.wheel).base_diameter_m;
   f.roll_root_m = pinion ? g.s_a_m : g.s_t2_m - g.s_e_m;
@@ -50,6 +51,22 @@ double ArchardWeight(const FlankFrame& frame, double u_own) {
   return std::abs(zeta) / std::max(pairs, 1.0);
 }
 
+double CrackStiffnessRatio(const FlankFrame& frame, const FaultSpec& crack, double u_own) {
+  const sim::PairGeometry& g = frame.geometry;
+  const sim::ToothModelOptions& opt = frame.tooth_model;
+  const sim::GearGeometry& cracked = frame.pinion ? g.pinion : g.wheel;
+  const sim::GearGeometry& mate = frame.pinion ? g.wheel : g.pinion;
+  const double s_own = frame.RollAt(u_own);
+  const double s_mate = g.s_t2_m - s_own;
+  const double common =
+      sim::HertzCompliancePe(opt) + sim::PotentialEnergyTooth(mate, s_mate, opt).total();
+  const double healthy = common + sim::PotentialEnergyTooth(cracked, s_own, opt).total();
+  const double damaged =
+      common +
+      sim::PotentialEnergyTooth(cracked, s_own, opt, {crack.depth_m, crack.angle_rad}).total();
+  return healthy / damaged;  // stiffness ratio = compliance ratio inverted
+}
+
 double CoveredFraction(double a0, double a1, double b0, double b1) {
   if (!(a1 > a0)) return 0.0;
   return std::clamp((std::min(a1, b1) - std::max(a0, b0)) / (a1 - a0), 0.0, 1.0);
@@ -61,6 +78,8 @@ bool IsFlankFault(const FaultSpec& f) {
       return f.pit_depth_m > 0.0 && f.length_m > 0.0 && f.width_m > 0.0;
     case FaultType::kChip:
       return f.width_fraction > 0.0 && f.height_fraction > 0.0;
+    case FaultType::kCrack:
+      return f.depth_m > 0.0;
     case FaultType::kWear:
       return f.shape == FaultShape::kArchard && f.amount_m > 0.0;
     case FaultType::kProfileForm:
@@ -143,6 +162,20 @@ void AddFlankFault(const FaultSpec& f, const FlankFrame& frame, FlankGrid& grid)
           grid.contact[i] *= 1.0 - fu * fy;
         }
       });
+      break;
+    }
+    case FaultType::kCrack: {
+      // the cracked fraction y/b ∈ [0, extent] of each cell keeps c_cracked/c of its stiffness
+      // at the load position: contact = 1 − f_y (1 − ratio(u_own))
+      const int nu = grid.profile_points;
+      std::vector<double> ratio(nu);
+      for (int k = 0; k < nu; ++k) ratio[k] = CrackStiffnessRatio(frame, f, sim::ProfileNode(k, nu));
+      for (int c = 0; c < grid.face_cells; ++c) {
+        const double fy = CoveredFraction(static_cast<double>(c) / grid.face_cells,
+                                          (c + 1.0) / grid.face_cells, 0.0, f.extent);
+        if (fy <= 0.0) continue;
+        for (int k = 0; k < nu; ++k) grid.contact[c * nu + k] *= 1.0 - fy * (1.0 - ratio[k]);
+      }
       break;
     }
     case FaultType::kChip: {

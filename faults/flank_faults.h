@@ -5,6 +5,7 @@
 
 #include "faults/fault_spec.h"
 #include "sim/gear_geometry.h"
+#include "sim/tooth_stiffness.h"
 
 /// Faults and modifications local on the flank, as sim::FlankTables values: pit (spall),
 /// chipped tip, Archard wear, profile form/waviness, tip and root relief, lead crowning, the
@@ -25,6 +26,7 @@ struct FlankFrame {
   sim::PairGeometry geometry;
   bool pinion{true};
   int face_cells{1};        ///< n_y: the pair's face-width slices [-].
+  sim::ToothModelOptions tooth_model{};  ///< The pair's PE tooth model (crack ratio).
   double base_radius_m{};   ///< r_b of this gear [m].
   double roll_root_m{};     ///< ρ at u_own = −1 [m].
   double roll_tip_m{};      ///< ρ at u_own = +1 [m].
@@ -53,6 +55,12 @@ FlankGrid NeutralGrid(int face_cells, int profile_points = kFlankProfilePoints);
 /// 1 < εα < 2). Archard: depth per cycle = k p · (sliding distance) = k p · 2a |ζ| ∝ |ζ| · load
 /// (Flodin & Andersson, Wear 207 (1997): sliding distance 2a|ζ| of a flank point per pass).
 double ArchardWeight(const FlankFrame& frame, double u_own);
+
+/// Stiffness ratio c_cracked / c_healthy of the tooth pair loaded at u_own on the cracked gear:
+///   1/c = 1/k_h + Σ_gears (1/k_b + 1/k_s + 1/k_a + 1/k_f)   (physics.md §2.2, per unit width)
+/// with Tian's cracked section (sim::ToothCrack) on this gear's tooth. Lower towards the tip,
+/// where the load's bending arm over the cracked root section is longest. @pre depth valid.
+double CrackStiffnessRatio(const FlankFrame& frame, const FaultSpec& crack, double u_own);
 
 /// True when the fault changes a flank table (not zero severity); false for the other types.
 bool IsFlankFault(const FaultSpec& f);

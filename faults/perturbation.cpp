@@ -241,29 +241,6 @@ std::vector<double>& Sized(std::vector<double>& v, int z, double fill) {
   return v;
 }
 
-// mean over the path of contact of c_cracked / c_healthy for a crack on one gear (PE method)
-double CrackStiffnessRatio(const sim::GearPairSpec& pair, bool on_pinion, const FaultSpec& f) {
-  const sim::PairGeometry g = sim::ComputeGeometry(pair, "");
-  const sim::ToothModelOptions opt = sim::ToothModelOptionsOf(pair);
-  const sim::ToothCrack crack{f.depth_m, f.angle_rad};
-  constexpr int kPoints = 64;
-  double sum = 0.0;
-  for (int i = 0; i < kPoints; ++i) {
-    const double s = g.s_a_m + (g.s_e_m - g.s_a_m) * (i + 0.5) / kPoints;
-    const double s_own = on_pinion ? s : g.s_t2_m - s;
-    const sim::GearGeometry& cracked_gear = on_pinion ? g.pinion : g.wheel;
-    const sim::GearGeometry& mate = on_pinion ? g.wheel : g.pinion;
-    const double s_mate = on_pinion ? g.s_t2_m - s : s;
-    const double common = sim::HertzCompliancePe(opt) +
-                          sim::PotentialEnergyTooth(mate, s_mate, opt).total();
-    const double healthy = common + sim::PotentialEnergyTooth(cracked_gear, s_own, opt).total();
-    const double damaged =
-        common + sim::PotentialEnergyTooth(cracked_gear, s_own, opt, crack).total();
-    sum += healthy / damaged / kPoints;  // stiffness ratio = compliance ratio inverted
-  }
-  return sum;
-}
-
 // one gear's flank tables while faults are added: teeth that shared a table before a fault
 // share the new one too, so a modification on every tooth stays one table
 struct GearFlank {
@@ -372,18 +349,13 @@ FaultedPairs ToPerturbations(const FaultList& list, const sim::GearboxSpec& gear
         for (int k : TeethOf(f, z)) Sized(dev.wear_m, z, 0.0)[k] += f.amount_m;
         break;
       case FaultType::kChip:  // zero severity (otherwise a flank table)
+      case FaultType::kCrack:
       case FaultType::kSpall:
       case FaultType::kProfileForm:
       case FaultType::kTipRelief:
       case FaultType::kRootRelief:
       case FaultType::kCrowning:
         break;
-      case FaultType::kCrack: {
-        const double ratio = f.depth_m > 0.0 ? CrackStiffnessRatio(pair, ref.pinion, f) : 1.0;
-        const double scale = 1.0 - f.extent * (1.0 - ratio);
-        for (int k : f.teeth) Sized(dev.stiffness_scale, z, 1.0)[k] *= scale;
-        break;
-      }
       case FaultType::kBrokenTooth:
         for (int k : f.teeth) Sized(dev.width_loss, z, 0.0)[k] = 1.0;
         break;

@@ -27,11 +27,15 @@ void Validate(const FaultList& list, const sim::GearboxSpec& gearbox);
 ///    deviation F_p,k on the reference circle becomes e_k = F_p,k cos αt along the line of
 ///    action (physics.md §3.4); positive = the tooth lags = material missing on the drive flank.
 ///  - profile_slope / lead_slope: f_Hα, f_Hβ on the listed teeth (all when none listed).
-///  - crack: the tooth's stiffness scale = 1 − extent·(1 − ⟨c_cracked/c⟩), the ratio of the
-///    potential-energy pair stiffness with the cracked section (ToothCrack) to the healthy one,
-///    averaged over the path of contact (a position-independent reduction of that tooth pair).
-///  - chip: contact-width loss `width_fraction`; broken_tooth: loss 1 (no contact).
-///  - wear: uniform depth on the listed teeth; eccentricity: runout amplitude and phase.
+///  - crack: a flank table (faults/flank_faults.h) whose contact factor on the cracked face
+///    fraction y/b ∈ [0, extent] is c_cracked/c of the potential-energy pair stiffness with
+///    Tian's cracked section (ToothCrack), at each roll position (lower towards the tip).
+///  - chip: a flank table without contact above the chipped tip diameter on the chipped face
+///    fraction; broken_tooth: contact-width loss 1 (no contact).
+///  - wear: uniform depth on the listed teeth, or (shape: archard) a flank table ∝ |ζ|·load;
+///    eccentricity: runout amplitude and phase.
+///  - spall, profile_form, tip_relief, root_relief, crowning: flank tables
+///    (faults/flank_faults.h; docs/faults.md). Teeth that share the same faults share a table.
 /// A fault of zero severity yields exactly the healthy values (0 deviations, scale 1, loss 0).
 FaultedPairs ToPerturbations(const FaultList& list, const sim::GearboxSpec& gearbox);
 

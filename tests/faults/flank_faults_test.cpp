@@ -186,6 +186,35 @@ TEST(FlankFaultsTest, ChipHeightRemovesContactAboveTheChippedTipDiameter) {
   for (double c : all.contact) EXPECT_EQ(c, 0.0);
 }
 
+// ---- crack ----
+
+// the ratio at a node by hand from the PE compliances (physics.md §2.2), and its roll
+// dependence: the cracked root section hurts most when the load sits at the tip
+TEST(FlankFaultsTest, CrackStiffnessRatioFollowsTheLoadPositionAlongTheProfile) {
+  const sim::GearPairSpec& pair = Fzg().pairs[0];
+  const FlankFrame frame = MakeFlankFrame(pair, true);
+  const sim::PairGeometry& g = frame.geometry;
+  const sim::ToothModelOptions opt = sim::ToothModelOptionsOf(pair);
+  FaultSpec f{.type = FaultType::kCrack, .gear = "test.pinion", .teeth = {3}, .depth_m = 1.5 * kMm};
+  const FaultedPairs p = ToPerturbations(One(f), Fzg());
+  const sim::FlankTables& t = Gear(p, true).flank;
+  for (int k : {0, 100, 200}) {
+    const double s = g.s_a_m + 0.5 * (sim::ProfileNode(k, kN) + 1.0) * g.path_of_contact_m;
+    const double common =
+        sim::HertzCompliancePe(opt) + sim::PotentialEnergyTooth(g.wheel, g.s_t2_m - s, opt).total();
+    const double ratio =
+        (common + sim::PotentialEnergyTooth(g.pinion, s, opt).total()) /
+        (common + sim::PotentialEnergyTooth(g.pinion, s, opt, {1.5 * kMm, 45 * units::kDeg}).total());
+    EXPECT_NEAR(Contact(t, 0, 0, k), ratio, kTol) << k;
+  }
+  EXPECT_LT(Contact(t, 0, 0, kN - 1), Contact(t, 0, 0, 0));  // tip loading softer than root
+  // on the wheel the same crack is read in the wheel's own coordinate (its tip at u_own = 1)
+  f.gear = "test.wheel";
+  const FaultedPairs pw = ToPerturbations(One(f), Fzg());
+  const sim::FlankTables& tw = Gear(pw, false).flank;
+  EXPECT_LT(Contact(tw, 0, 0, kN - 1), Contact(tw, 0, 0, 0));
+}
+
 // ---- reliefs, crowning, profile form ----
 
 TEST(FlankFaultsTest, ReliefsRampOverTheirRollLengthFromTipOrActiveRoot) {

@@ -84,7 +84,17 @@ TEST(FaultsTest, CrackStiffnessFallsMonotonicallyWithDepth) {
     EXPECT_GT(c, previous_tooth) << frac;
     previous_tooth = c;
     FaultSpec f{.type = FaultType::kCrack, .gear = "test.pinion", .teeth = {3}, .depth_m = q};
-    const double scale = ToPerturbations(One(f), Fzg()).by_pair.at("test").pinion.stiffness_scale.at(3);
+    const FaultedPairs p = ToPerturbations(One(f), Fzg());
+    const sim::FlankTables& t = p.by_pair.at("test").pinion.flank;
+    // the pair stiffness ratio averaged over the path (the table's nodes, one slice)
+    double scale = 1.0;
+    if (q > 0.0) {
+      EXPECT_EQ(t.tooth_table.at(3), 0);
+      scale = 0.0;
+      for (double v : t.contact) scale += v / t.contact.size();
+    } else {
+      EXPECT_TRUE(t.empty());
+    }
     EXPECT_LT(scale, previous_scale) << frac;
     EXPECT_GT(scale, 0.0);
     previous_scale = scale;
@@ -102,14 +112,20 @@ TEST(FaultsTest, LocalFaultsTouchOnlyTheirTeeth) {
   const auto& mp = p.by_pair.at("test");
   for (int k = 0; k < 24; ++k) EXPECT_EQ(mp.wheel.width_loss.at(k), k == 5 ? 1.0 : 0.0);
   // the chip is a flank table shared by teeth 2 and 9: 30 % of the face width without contact
-  // (the spur pair has one slice) over the whole profile
-  const sim::FlankTables& chip = mp.pinion.flank;
-  ASSERT_EQ(chip.num_tables(), 1);
-  for (double c : chip.contact) EXPECT_NEAR(c, 0.7, 1e-15);
+  // (the spur pair has one slice) over the whole profile; the crack one of tooth 4 alone
+  const sim::FlankTables& t = mp.pinion.flank;
+  ASSERT_EQ(t.num_tables(), 2);
   for (int k = 0; k < 16; ++k) {
-    EXPECT_EQ(chip.tooth_table.at(k), (k == 2 || k == 9) ? 0 : -1);
-    EXPECT_EQ(mp.pinion.stiffness_scale.at(k) < 1.0, k == 4);
+    EXPECT_EQ(t.tooth_table.at(k), (k == 2 || k == 9) ? 0 : k == 4 ? 1 : -1);
   }
+  const std::size_t n = t.contact.size() / 2;
+  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(t.contact[i], 0.7, 1e-15);
+  // half the face cracked: 1 − (1 − ratio)/2 per node, so between 1/2 and 1
+  for (std::size_t i = n; i < 2 * n; ++i) {
+    EXPECT_LT(t.contact[i], 1.0);
+    EXPECT_GT(t.contact[i], 0.5);
+  }
+  EXPECT_TRUE(mp.pinion.stiffness_scale.empty());
   EXPECT_EQ(p.labels.size(), 3u);
   EXPECT_EQ(p.labels[0], "broken_tooth gear=test.wheel teeth=[5]");
   EXPECT_EQ(p.labels[2], "crack gear=test.pinion teeth=[4] depth_mm=1 angle_deg=45 extent=0.5");
