@@ -389,6 +389,22 @@ TEST(FlankFaultsYamlTest, BadInputMessagesArePinned) {
          "faults[0].teeth = '[]': name the damaged tooth or teeth");
 }
 
+// the example fault list in configs/simulations loads, and teeth with the same faults share
+TEST(FlankFaultsTest, ExampleFaultListLoadsAndSharesTables) {
+  const sim::GearboxSpec box = datasets::LoadGearboxPreset("single-stage");
+  const FaultList list =
+      datasets::LoadFaultsFile(GEARSIM_SOURCE_DIR "/configs/simulations/flank-faults.yaml", box);
+  ASSERT_EQ(list.faults.size(), 5u);
+  const FaultedPairs p = ToPerturbations(list, box);
+  const sim::MeshPerturbation& mp = p.by_pair.at("stage");
+  // pinion: wear + relief on every tooth, tooth 3 also pitted; wheel: relief, tooth 10 chipped
+  EXPECT_EQ(mp.pinion.flank.num_tables(), 2);
+  EXPECT_EQ(mp.wheel.flank.num_tables(), 2);
+  EXPECT_EQ(mp.pinion.flank.tooth_table[3], 1);
+  EXPECT_EQ(mp.wheel.flank.tooth_table[10], 1);
+  EXPECT_EQ(mp.wheel.flank.tooth_table[11], 0);
+}
+
 // ---- crowning in the assembled mesh: per-slice loads at a fixed state ----
 
 // the mesh force at the model's static state
