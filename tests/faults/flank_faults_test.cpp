@@ -15,6 +15,7 @@
 #include "datasets/faults_config.h"
 #include "faults/perturbation.h"
 #include "sim/drivetrain_model.h"
+#include "tests/support/fault_lists.h"
 
 namespace gearsim::faults {
 namespace {
@@ -29,12 +30,8 @@ constexpr double kDu = 2.0 / (kN - 1);  // node spacing in u
 // table values are a few flops from the inputs
 constexpr double kTol = 1e-12;
 
-const sim::GearboxSpec& Fzg() {
-  static const sim::GearboxSpec box = datasets::LoadGearboxPreset("fzg-c");
-  return box;
-}
-
-FaultList One(FaultSpec f) { return {kFaultsSchema, {std::move(f)}}; }
+using testing_support::Fzg;
+using testing_support::One;
 
 const sim::ToothDeviations& Gear(const FaultedPairs& p, bool pinion) {
   const sim::MeshPerturbation& mp = p.by_pair.at("test");

@@ -12,6 +12,7 @@
 #include "faults/iso1328.h"
 #include "sim/gear_geometry.h"
 #include "sim/tooth_stiffness.h"
+#include "tests/support/fault_lists.h"
 
 namespace gearsim::faults {
 namespace {
@@ -21,12 +22,8 @@ using testing::ThrowsMessage;
 using units::kMm;
 using units::kUm;
 
-const sim::GearboxSpec& Fzg() {
-  static const sim::GearboxSpec box = datasets::LoadGearboxPreset("fzg-c");
-  return box;
-}
-
-FaultList One(FaultSpec f) { return {kFaultsSchema, {std::move(f)}}; }
+using testing_support::Fzg;
+using testing_support::One;
 
 TEST(FaultsTest, NoFaultIsHealthy) {
   const FaultedPairs p = ToPerturbations(FaultList{}, Fzg());

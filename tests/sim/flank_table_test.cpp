@@ -77,29 +77,43 @@ constexpr int kZ1 = 20, kZ2 = 40;
 constexpr int kSweep = 3000;  // θ1 samples over one pinion revolution
 double Theta(int i) { return 2.0 * std::numbers::pi * (i + 0.5) / kSweep; }
 
+// sweeps θ1 over one revolution: `check(u, s, f_healthy, f_faulted)` at every θ1, with u and s
+// of the pair that entered as `tooth` (nothing while out of mesh); returns how often it was in
+template <class Check>
+int Sweep(const Model& healthy, const Model& faulted, int tooth, Check check) {
+  const MeshElement& m = faulted.meshes[0];
+  int in_mesh = 0;
+  for (int i = 0; i < kSweep; ++i) {
+    const double th = Theta(i);
+    const std::optional<double> u = PairU(m, th, tooth);
+    const double s = m.s_a + m.rb1 * th - tooth * m.pbt;
+    check(u, s, ForceAt(healthy, th), ForceAt(faulted, th));
+    in_mesh += u.has_value();
+  }
+  return in_mesh;
+}
+
+// one pair's stiffness at s [N/m]
+double PairK(const MeshElement& m, double s) {
+  return m.proj * m.curve.Eval(s) * m.slices[0].width_m;
+}
+
 TEST(FlankTableTest, PinionDeviationActsOnlyOnItsToothInItsRollWindow) {
   const Rig rig;
-  const Model healthy = rig.Build({});
   MeshPerturbation p;
   p.pinion.flank = Window(kZ1, 3, 0.2, 0.5, kDeviation, 1.0);
   const Model faulted = rig.Build(p);
-  const MeshElement& m = faulted.meshes[0];
   const double du = 2.0 / (kNodes - 1);
   int flat = 0;
-  for (int i = 0; i < kSweep; ++i) {
-    const double th = Theta(i);
-    const std::optional<double> u = PairU(m, th, 3);
-    const double f0 = ForceAt(healthy, th), f1 = ForceAt(faulted, th);
+  Sweep(rig.Build({}), faulted, 3, [&](std::optional<double> u, double s, double f0, double f1) {
     if (!u || *u < 0.2 - du || *u > 0.5 + du) {
-      EXPECT_EQ(f1, f0) << "θ1 = " << th;  // bit-identical away from tooth 3's window
+      EXPECT_EQ(f1, f0) << "s = " << s;  // bit-identical away from tooth 3's window
     } else if (*u >= 0.2 && *u <= 0.5) {
       // flat part of the window: the pair's deflection falls by kDeviation, F = k d
-      const double s = m.s_a + m.rb1 * th - 3 * m.pbt;
-      const double k = m.proj * m.curve.Eval(s) * m.slices[0].width_m;
-      EXPECT_NEAR(f0 - f1, k * kDeviation, 1e-9 * f0) << "u = " << *u;
+      EXPECT_NEAR(f0 - f1, PairK(faulted.meshes[0], s) * kDeviation, 1e-9 * f0) << "u = " << *u;
       ++flat;
     }
-  }
+  });
   EXPECT_GT(flat, 20);  // the window is 0.15 of the path: ~36 of the sweep's samples
 }
 
@@ -107,48 +121,35 @@ TEST(FlankTableTest, WheelTableReadsTheWheelsOwnProfileCoordinate) {
   // a table at the wheel's tip (u_own ∈ [0.5, 1]) is met where the pinion is at its root
   // (u ∈ [−1, −0.5]): A, the start of contact, is the wheel's tip
   const Rig rig;
-  const Model healthy = rig.Build({});
   MeshPerturbation p;
   p.wheel.flank = Window(kZ2, 5, 0.5, 1.0, kDeviation, 1.0);
-  const Model faulted = rig.Build(p);
-  const MeshElement& m = faulted.meshes[0];
   const double du = 2.0 / (kNodes - 1);
   int changed = 0;
-  for (int i = 0; i < kSweep; ++i) {
-    const double th = Theta(i);
-    const std::optional<double> u = PairU(m, th, 5);
-    const double f0 = ForceAt(healthy, th), f1 = ForceAt(faulted, th);
+  Sweep(rig.Build({}), rig.Build(p), 5, [&](std::optional<double> u, double s, double f0, double f1) {
     if (!u || *u > -0.5 + du) {
-      EXPECT_EQ(f1, f0) << "θ1 = " << th;
+      EXPECT_EQ(f1, f0) << "s = " << s;
     } else if (*u < -0.5) {
       EXPECT_LT(f1, f0) << "u = " << *u;
       ++changed;
     }
-  }
+  });
   EXPECT_GT(changed, 50);
 }
 
 TEST(FlankTableTest, ContactFactorScalesThePairStiffness) {
   const Rig rig;
-  const Model healthy = rig.Build({});
   MeshPerturbation p;
   p.pinion.flank = Window(kZ1, 3, -1.0, 1.0, 0.0, 0.25);
   const Model faulted = rig.Build(p);
-  const MeshElement& m = faulted.meshes[0];
-  int inside = 0;
-  for (int i = 0; i < kSweep; ++i) {
-    const double th = Theta(i);
-    const double f0 = ForceAt(healthy, th), f1 = ForceAt(faulted, th);
-    if (!PairU(m, th, 3)) {
-      EXPECT_EQ(f1, f0);
-      continue;
-    }
-    const double s = m.s_a + m.rb1 * th - 3 * m.pbt;
-    const double k = m.proj * m.curve.Eval(s) * m.slices[0].width_m;
-    EXPECT_NEAR(f0 - f1, 0.75 * k * kDeflection, 1e-9 * f0);
-    ++inside;
-  }
-  EXPECT_GT(inside, 100);
+  const int in_mesh =
+      Sweep(rig.Build({}), faulted, 3, [&](std::optional<double> u, double s, double f0, double f1) {
+        if (!u) {
+          EXPECT_EQ(f1, f0);
+        } else {
+          EXPECT_NEAR(f0 - f1, 0.75 * PairK(faulted.meshes[0], s) * kDeflection, 1e-9 * f0);
+        }
+      });
+  EXPECT_GT(in_mesh, 100);
 }
 
 TEST(FlankTableTest, NeutralTablesOnEveryToothAreBitIdenticalToNone) {
@@ -185,21 +186,20 @@ TEST(FlankTableTest, ProfileSlopeOfTheWheelIsInItsOwnCoordinate) {
   MeshPerturbation table;
   table.wheel.flank = Window(kZ2, 5, -1.0, 1.0, 0.0, 1.0);
   for (int k = 0; k < kNodes; ++k) table.wheel.flank.deviation_m[k] = 0.5 * kSlope * ProfileNode(k, kNodes);
-  const Model a = rig.Build(slope), b = rig.Build(table), healthy = rig.Build({});
-  int compared = 0;
-  for (int i = 0; i < kSweep; ++i) {
-    const double th = Theta(i);
-    const std::optional<double> u = PairU(a.meshes[0], th, 5);
-    if (!u) continue;
-    const double f = ForceAt(a, th);
-    EXPECT_NEAR(f, ForceAt(b, th), 1e-9 * f);
-    // near the wheel's tip (pinion root, u → −1) the slope removes material: less force
-    if (*u < -0.5) {
-      EXPECT_LT(f, ForceAt(healthy, th));
+  const Model a = rig.Build(slope), b = rig.Build(table);
+  // the slope against the table, then against healthy: near the wheel's tip (pinion root,
+  // u → −1) the slope removes material, less force
+  const int in_mesh = Sweep(b, a, 5, [&](std::optional<double> u, double, double fb, double fa) {
+    if (u) {
+      EXPECT_NEAR(fa, fb, 1e-9 * fa);
     }
-    ++compared;
-  }
-  EXPECT_GT(compared, 100);
+  });
+  EXPECT_GT(in_mesh, 100);
+  Sweep(rig.Build({}), a, 5, [&](std::optional<double> u, double, double f0, double fa) {
+    if (u && *u < -0.5) {
+      EXPECT_LT(fa, f0);
+    }
+  });
 }
 
 TEST(FlankTableTest, SharedTablesAreStoredOnce) {
