@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sim/drivetrain_spec.h"
+#include "sim/flank_table.h"
 #include "sim/gearbox_spec.h"
 #include "sim/mesh_stiffness.h"
 #include "sim/power_law.h"
@@ -17,7 +18,8 @@ namespace gearsim::sim {
 /// Sizes, when given, equal the gear's tooth count.
 struct ToothDeviations {
   std::vector<double> pitch_m;          ///< Cumulative pitch deviation along the LOA [m].
-  std::vector<double> profile_slope_m;  ///< Profile deviation f_Hα: e = f (u/2), u ∈ [−1, 1].
+  std::vector<double> profile_slope_m;  ///< Profile slope f_Hα: e = f (u_own/2), u_own ∈ [−1, 1]
+                                        ///< root → tip of this gear (sim/flank_table.h).
   std::vector<double> lead_slope_m;     ///< Lead deviation f_Hβ: e = f (y/b − 1/2).
   std::vector<double> wear_m;           ///< Uniform wear depth [m].
   std::vector<double> stiffness_scale;  ///< Multiplies the pair stiffness [-], >= 0.
@@ -28,6 +30,7 @@ struct ToothDeviations {
   /// the LOA, so the contact ratio and the double-contact share vary once per revolution.
   double eccentricity_m{0.0};           ///< e [m].
   double eccentricity_phase_rad{0.0};   ///< φ [rad].
+  FlankTables flank;                    ///< Per-tooth roll × face tables (sim/flank_table.h).
 };
 /// What the fault layer fills for one mesh (zero by default = no fault).
 struct MeshPerturbation {
@@ -65,6 +68,13 @@ struct MeshElement {
       loss_w;   ///< Per tooth, filled (zeros / ones) from MeshPerturbation.
   double ecc_p{}, ecc_p_phase{}, ecc_w{}, ecc_w_phase{};
   double alpha_w{}, inv_sin_alpha_w{};   ///< Working transverse pressure angle α_w, 1/sin α_w.
+  /// Flank tables (sim/flank_table.h) resampled per slice: a tooth's table starts at offset
+  /// flank_p[t] / flank_w[t] (−1 = none) in flank_dev / flank_contact, slice j at
+  /// + j·flank_points; all empty and has_flank false when no tooth has a table.
+  bool has_flank{false};
+  int flank_points{};
+  std::vector<int> flank_p, flank_w;
+  std::vector<double> flank_dev, flank_contact;
 };
 struct BearingElement {
   std::string name;

@@ -53,7 +53,7 @@ gearsim_add_test(NAME gearsim_dsp_tests
 
 # ---- drivetrain model (issue #3) ----
 gearsim_add_test(NAME gearsim_drivetrain_tests
-  SOURCES sim/drivetrain_test.cpp sim/modes_test.cpp
+  SOURCES sim/drivetrain_test.cpp sim/modes_test.cpp sim/flank_table_test.cpp
   LIBS gearsim::sim)
 gearsim_add_test(NAME gearsim_physics_tests
   SOURCES physics/single_stage_test.cpp physics/fzg_rig_test.cpp physics/resonance_test.cpp
@@ -74,7 +74,7 @@ target_compile_definitions(gearsim_analyze_cli_tests PRIVATE GEARSIM_EXE="$<TARG
 
 # Fault-injection layer (issue #4): fault data and ISO 1328 draws, no solver.
 gearsim_add_test(NAME gearsim_faults_tests
-  SOURCES faults/iso1328_test.cpp faults/perturbation_test.cpp
+  SOURCES faults/iso1328_test.cpp faults/perturbation_test.cpp faults/flank_faults_test.cpp
   LIBS gearsim::faults gearsim::datasets)
 
 # Fault signatures in simulated records (issue #4), whole-rig runs.
