@@ -27,6 +27,7 @@ enum class FaultType {
   kTipRelief,     ///< tip relief C_α over a roll length from the tip (linear or parabolic)
   kRootRelief,    ///< root relief from the start of the active profile
   kCrowning,      ///< lead crowning C_β, parabolic across the face
+  kUnbalance,     ///< mass unbalance U = m r of the gear: a force U ω² turning with it
 };
 inline constexpr EnumName<FaultType> kFaultTypeNames[] = {
     {FaultType::kPitch, "pitch"},          {FaultType::kProfileSlope, "profile_slope"},
@@ -35,7 +36,7 @@ inline constexpr EnumName<FaultType> kFaultTypeNames[] = {
     {FaultType::kWear, "wear"},            {FaultType::kEccentricity, "eccentricity"},
     {FaultType::kSpall, "spall"},          {FaultType::kProfileForm, "profile_form"},
     {FaultType::kTipRelief, "tip_relief"}, {FaultType::kRootRelief, "root_relief"},
-    {FaultType::kCrowning, "crowning"}};
+    {FaultType::kCrowning, "crowning"},    {FaultType::kUnbalance, "unbalance"}};
 
 /// Shape of wear (uniform | archard) and of a relief (linear | parabolic).
 enum class FaultShape { kUniform, kArchard, kLinear, kParabolic };
@@ -46,6 +47,9 @@ inline constexpr EnumName<FaultShape> kFaultShapeNames[] = {
 enum class Iso1328EditionName { k1995, k2013 };
 inline constexpr EnumName<Iso1328EditionName> kEditionNames[] = {
     {Iso1328EditionName::k1995, "iso1328-1995"}, {Iso1328EditionName::k2013, "iso1328-2013"}};
+
+/// Gram-millimetre, the unit of residual unbalance in ISO 1940-1 → kg m.
+inline constexpr units::Unit kGMm{1e-6, "g mm"};
 
 /// One fault. Which fields a type uses is listed per field; the others must stay at their
 /// defaults (Validate says so by name).
@@ -66,7 +70,7 @@ struct FaultSpec {
   // profile_slope, lead_slope, wear, eccentricity, profile_form, reliefs, crowning
   double amount_m{0.0};             ///< f_Hα, f_Hβ, wear depth (max for archard), runout, f_fα,
                                     ///< C_α or C_β [m].
-  double phase_rad{0.0};            ///< eccentricity or waviness phase φ [rad].
+  double phase_rad{0.0};            ///< eccentricity, waviness or unbalance phase φ [rad].
   FaultShape shape{FaultShape::kUniform};  ///< wear: uniform|archard; relief: linear|parabolic.
 
   // crack
@@ -91,6 +95,9 @@ struct FaultSpec {
   // profile_form
   double waviness_m{0.0};           ///< Waviness amplitude [m], >= 0.
   double waves{0.0};                ///< Waves over the active profile [-].
+
+  // unbalance
+  double unbalance_kg_m{0.0};       ///< U = m r [kg m] (YAML in g mm, the unit of ISO 1940-1).
 
   bool operator==(const FaultSpec&) const = default;
 
@@ -121,6 +128,7 @@ struct FaultSpec {
     a.Optional("roll_length_mm", roll_length_m, units::kMm);
     a.Optional("waviness_um", waviness_m, units::kUm);
     a.Optional("waves", waves);
+    a.Optional("unbalance_g_mm", unbalance_kg_m, kGMm);
   }
 };
 

@@ -43,7 +43,7 @@ const sim::GearSpec& GearOf(const sim::GearboxSpec& box, GearRef g) {
 }
 
 bool UsesTeeth(FaultType t) {
-  return t != FaultType::kPitch && t != FaultType::kEccentricity;
+  return t != FaultType::kPitch && t != FaultType::kEccentricity && t != FaultType::kUnbalance;
 }
 bool NeedsTeeth(FaultType t) {
   return t == FaultType::kCrack || t == FaultType::kChip || t == FaultType::kBrokenTooth ||
@@ -64,9 +64,9 @@ void Unused(bool used, const T& value, const T& fallback, const std::string& pat
             const std::string& value_text, const char* unit, FaultType type) {
   if (!used && !(value == fallback)) {
     throw InvalidInput(JoinPath(path, key), value_text, unit,
-                       StrCat("is not a parameter of a '",
+                       StrCat("is not a parameter of the fault type '",
                               NameOf(type, std::span<const EnumName<FaultType>>(kFaultTypeNames)),
-                              "' fault"));
+                              "'"));
   }
 }
 
@@ -102,7 +102,9 @@ void ValidateFault(const FaultSpec& f, const sim::GearboxSpec& box, const std::s
                       t == FaultType::kWear || t == FaultType::kEccentricity ||
                       t == FaultType::kProfileForm || IsRelief(t) || t == FaultType::kCrowning;
   Unused(amount, f.amount_m, d.amount_m, path, "amount_um", ValueText(f.amount_m / kUm), "um", t);
-  Unused(t == FaultType::kEccentricity || t == FaultType::kProfileForm, f.phase_rad, d.phase_rad,
+  Unused(t == FaultType::kEccentricity || t == FaultType::kProfileForm ||
+             t == FaultType::kUnbalance,
+         f.phase_rad, d.phase_rad,
          path, "phase_deg", ValueText(f.phase_rad / kDeg), "deg", t);
   Unused(t == FaultType::kWear || IsRelief(t), f.shape, d.shape, path, "shape",
          ValueText(std::string(ShapeName(f.shape))), "", t);
@@ -129,6 +131,8 @@ void ValidateFault(const FaultSpec& f, const sim::GearboxSpec& box, const std::s
   Unused(t == FaultType::kCrack, f.extent, d.extent, path, "extent", ValueText(f.extent), "", t);
   Unused(t == FaultType::kChip, f.width_fraction, d.width_fraction, path, "width_fraction",
          ValueText(f.width_fraction), "", t);
+  Unused(t == FaultType::kUnbalance, f.unbalance_kg_m, d.unbalance_kg_m, path, "unbalance_g_mm",
+         ValueText(f.unbalance_kg_m / kGMm.factor), "g mm", t);
 
   switch (t) {
     case FaultType::kPitch:
@@ -143,6 +147,11 @@ void ValidateFault(const FaultSpec& f, const sim::GearboxSpec& box, const std::s
                             StrCat("needs one value per tooth (", z, ")"));
       }
       GEARSIM_CHECK_FIELD(f.seed >= 0, path, "seed", f.seed, "", "must be >= 0");
+      break;
+    case FaultType::kUnbalance:
+      GEARSIM_CHECK_FIELD(f.unbalance_kg_m >= 0.0, path, "unbalance_g_mm",
+                          f.unbalance_kg_m / kGMm.factor, "g mm",
+                          "must be >= 0 (use phase_deg for the direction)");
       break;
     case FaultType::kWear:
       GEARSIM_CHECK_FIELD(f.amount_m >= 0.0, path, "amount_um", f.amount_m / kUm, "um",
@@ -363,6 +372,10 @@ FaultedPairs ToPerturbations(const FaultList& list, const sim::GearboxSpec& gear
         dev.eccentricity_m = f.amount_m;
         dev.eccentricity_phase_rad = f.phase_rad;
         break;
+      case FaultType::kUnbalance:
+        dev.unbalance_kg_m = f.unbalance_kg_m;
+        dev.unbalance_phase_rad = f.phase_rad;
+        break;
     }
   }
   for (const auto& [key, gf] : flanks) {
@@ -432,6 +445,10 @@ std::string Label(const FaultSpec& f) {
       break;
     case FaultType::kEccentricity:
       num("amount_um", f.amount_m / kUm);
+      num("phase_deg", f.phase_rad / kDeg);
+      break;
+    case FaultType::kUnbalance:
+      num("unbalance_g_mm", f.unbalance_kg_m / kGMm.factor);
       num("phase_deg", f.phase_rad / kDeg);
       break;
     case FaultType::kCrack:

@@ -332,7 +332,16 @@ void AccumulateForces(const Model& model, double t, const double* q, const doubl
       o[2] = r.dissipated;
     }
   }
-  for (std::size_t i = 0; i < model.bodies.size(); ++i) f[i] -= model.bodies[i].drag * v[i];
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const BodyElement& b = model.bodies[i];
+    f[i] -= b.drag * v[i];
+    if (b.unbalance_kg_m != 0.0) {
+      // rotating force of a mass unbalance, U ω² along the unbalance direction θ + φ_u
+      const double fu = b.unbalance_kg_m * v[i] * v[i];
+      f[b.lateral] += fu * std::cos(q[i] + b.unbalance_phase_rad);
+      f[b.lateral + 1] += fu * std::sin(q[i] + b.unbalance_phase_rad);
+    }
+  }
   if (model.motor.body >= 0) f[model.motor.body] += MotorTorque(model.motor, t, v[model.motor.body]);
   if (model.load.body >= 0) {
     const double w = v[model.load.body];
@@ -362,6 +371,23 @@ void EvalDerivatives(const Model& model, double t, std::span<const double> x,
   AccumulateForces(model, t, x.data(), v, ws, false);
   Accelerations(model, v, ws.force.data(), xdot.data());
 }
+
+namespace {
+
+// power of the unbalance forces (prescribed rotating forces, counted as input): Σ F · v_lateral
+double UnbalancePower(const Model& model, const double* q, const double* v) {
+  double p = 0.0;
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const BodyElement& b = model.bodies[i];
+    if (b.unbalance_kg_m == 0.0) continue;
+    const double fu = b.unbalance_kg_m * v[i] * v[i];
+    p += fu * (std::cos(q[i] + b.unbalance_phase_rad) * v[b.lateral] +
+               std::sin(q[i] + b.unbalance_phase_rad) * v[b.lateral + 1]);
+  }
+  return p;
+}
+
+}  // namespace
 
 EnergyRates EvalEnergy(const Model& model, double t, std::span<const double> x, Workspace& ws) {
   const int nq = model.num_q;
@@ -397,6 +423,7 @@ EnergyRates EvalEnergy(const Model& model, double t, std::span<const double> x, 
   if (model.motor.body >= 0) {
     e.input_w = MotorTorque(model.motor, t, v[model.motor.body]) * v[model.motor.body];
   }
+  e.input_w += UnbalancePower(model, q, v);
   if (model.load.body >= 0) {
     const double w = v[model.load.body];
     e.dissipated_w += LoadTorque(model.load.spec, w) * SmoothSign(w / kSignSmoothingRadS) * w;
@@ -461,6 +488,7 @@ void EvalOutputs(const Model& model, double t, std::span<const double> x, Worksp
     out[k++] = tm;
     e.input_w = tm * v[model.motor.body];
   }
+  e.input_w += UnbalancePower(model, q, v);
   if (model.load.body >= 0) {
     const double w = v[model.load.body];
     const double tl = LoadTorque(model.load.spec, w) * SmoothSign(w / kSignSmoothingRadS);
@@ -654,7 +682,8 @@ Model Assemble(const GearboxSpec& gearbox, const RigSpec& rig,
   std::map<std::string, int> body_index;
   for (const BodySpec& b : rig.bodies) {
     body_index[b.name] = static_cast<int>(model.bodies.size());
-    model.bodies.push_back({b.name, b.inertia_kg_m2, b.mass_kg, b.drag_n_m_s_per_rad, -1, 0.0});
+    model.bodies.push_back(
+        {b.name, b.inertia_kg_m2, b.mass_kg, b.drag_n_m_s_per_rad, -1, 0.0, 0.0, 0.0});
   }
   int nq = static_cast<int>(model.bodies.size());
   for (const BearingSpec& b : rig.bearings) {
@@ -749,6 +778,18 @@ Model Assemble(const GearboxSpec& gearbox, const RigSpec& rig,
     m.ecc_w_phase = pert.wheel.eccentricity_phase_rad;
     m.alpha_w = g.working_pressure_angle_rad;
     m.inv_sin_alpha_w = 1.0 / std::sin(g.working_pressure_angle_rad);
+    for (const auto& [gear, body, side] :
+         {std::tuple{&pert.pinion, m.pinion, ".pinion"}, std::tuple{&pert.wheel, m.wheel, ".wheel"}}) {
+      if (gear->unbalance_kg_m == 0.0) continue;
+      BodyElement& be = model.bodies[body];
+      GEARSIM_CHECK_FIELD(be.lateral >= 0, mp + side, "unbalance_kg_m", gear->unbalance_kg_m, "kg m",
+                          StrCat("body '", be.name, "' has no bearing, so no lateral degrees of "
+                                 "freedom to carry the rotating force"));
+      GEARSIM_CHECK_FIELD(gear->unbalance_kg_m > 0.0, mp + side, "unbalance_kg_m",
+                          gear->unbalance_kg_m, "kg m", "must be >= 0");
+      be.unbalance_kg_m = gear->unbalance_kg_m;
+      be.unbalance_phase_rad = gear->unbalance_phase_rad;
+    }
     for (const auto& w : g.warnings) model.warnings.push_back(m.name + ": " + w);
     model.meshes.push_back(std::move(m));
   }

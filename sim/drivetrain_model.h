@@ -30,6 +30,10 @@ struct ToothDeviations {
   /// the LOA, so the contact ratio and the double-contact share vary once per revolution.
   double eccentricity_m{0.0};           ///< e [m].
   double eccentricity_phase_rad{0.0};   ///< φ [rad].
+  /// Mass unbalance U = m r [kg m]: the rotating force U ω² (cos(θ + φ_u), sin(θ + φ_u)) on the
+  /// gear body's lateral DOFs (x, y); the gear's body needs a bearing.
+  double unbalance_kg_m{0.0};
+  double unbalance_phase_rad{0.0};      ///< φ_u [rad].
   FlankTables flank;                    ///< Per-tooth roll × face tables (sim/flank_table.h).
 };
 /// What the fault layer fills for one mesh (zero by default = no fault).
@@ -45,6 +49,7 @@ struct BodyElement {
   double inertia_kg_m2{}, mass_kg{}, drag{};
   int lateral{-1};        ///< Index of x in q (y = lateral + 1); −1 = none.
   double speed_ratio{};   ///< Rigid-limit ω_body / ω_reference [-].
+  double unbalance_kg_m{}, unbalance_phase_rad{};   ///< From MeshPerturbation (0 = none).
 };
 struct ShaftElement {
   std::string name;

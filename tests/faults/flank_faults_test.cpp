@@ -378,9 +378,9 @@ TEST(FlankFaultsYamlTest, BadInputMessagesArePinned) {
   expect("  - {type: profile_form, gear: test.wheel, waviness_um: -2, waves: 3}\n",
          "faults[0].waviness_um = -2 [um]: must be >= 0 (phase_deg sets the sign)");
   expect("  - {type: crack, gear: test.pinion, teeth: [3], depth_mm: 1, depth_um: 5}\n",
-         "faults[0].depth_um = 5 [um]: is not a parameter of a 'crack' fault");
+         "faults[0].depth_um = 5 [um]: is not a parameter of the fault type 'crack'");
   expect("  - {type: crowning, gear: test.pinion, amount_um: 5, shape: parabolic}\n",
-         "faults[0].shape = 'parabolic': is not a parameter of a 'crowning' fault");
+         "faults[0].shape = 'parabolic': is not a parameter of the fault type 'crowning'");
   expect("  - {type: spall, gear: test.pinion, center_diameter_mm: 75, length_mm: 2, "
          "width_mm: 4, depth_um: 5}\n",
          "faults[0].teeth = '[]': name the damaged tooth or teeth");

@@ -169,9 +169,13 @@ TEST(FaultsYamlTest, BadInputMessagesArePinned) {
   expect("  - {type: broken_tooth, gear: test.wheel}\n",
          "faults[0].teeth = '[]': name the damaged tooth or teeth");
   expect("  - {type: wear, gear: test.wheel, depth_mm: 1}\n",
-         "faults[0].depth_mm = 1 [mm]: is not a parameter of a 'wear' fault");
+         "faults[0].depth_mm = 1 [mm]: is not a parameter of the fault type 'wear'");
   expect("  - {type: pitch, gear: test.wheel}\n",
          "faults[0].grade = 0: an ISO 1328 grade 1…12");
+  expect("  - {type: unbalance, gear: test.pinion, unbalance_g_mm: -5}\n",
+         "faults[0].unbalance_g_mm = -5 [g mm]: must be >= 0 (use phase_deg for the direction)");
+  expect("  - {type: unbalance, gear: test.pinion, teeth: [1], unbalance_g_mm: 5}\n",
+         "faults[0].teeth = (a list): is not a parameter of the fault type 'unbalance'");
   expect("  - {type: crack, gear: test.pinion, teeth: [3], depht_mm: 1}\n",
          "f.yaml:3:50: faults[0]: unknown key 'depht_mm' (did you mean 'depth_mm'?)");
 }
@@ -188,6 +192,19 @@ TEST(FaultsYamlTest, DumpRoundTrips) {
   EXPECT_EQ(b.faults.size(), 2u);
   EXPECT_EQ(Label(a.faults[1]), Label(b.faults[1]));
   EXPECT_EQ(b.faults[1].teeth, (std::vector<int>{0, 7}));
+}
+
+TEST(FaultsYamlTest, UnbalanceInUserUnitsReachesThePerturbationAndItsLabel) {
+  const std::string text =
+      "schema: gearsim.faults/1\nfaults:\n"
+      "  - {type: unbalance, gear: test.wheel, unbalance_g_mm: 500, phase_deg: 30}\n";
+  const FaultList list = datasets::LoadFaultsText(text, "f.yaml", Fzg());
+  const FaultedPairs p = ToPerturbations(list, Fzg());
+  const sim::MeshPerturbation& mp = p.by_pair.at("test");
+  EXPECT_DOUBLE_EQ(mp.wheel.unbalance_kg_m, 500e-6);  // 500 g mm = 5e-4 kg m
+  EXPECT_DOUBLE_EQ(mp.wheel.unbalance_phase_rad, 30.0 * units::kDeg);
+  EXPECT_EQ(mp.pinion.unbalance_kg_m, 0.0);
+  EXPECT_EQ(p.labels, (std::vector<std::string>{"unbalance gear=test.wheel unbalance_g_mm=500 phase_deg=30"}));
 }
 
 }  // namespace

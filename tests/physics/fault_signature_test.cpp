@@ -67,6 +67,7 @@ TEST(FaultSignatureTest, ZeroSeverityOfEveryTypeIsBitIdenticalToHealthy) {
                   {.type = FaultType::kChip, .gear = "stage.pinion", .teeth = {3}},
                   {.type = FaultType::kWear, .gear = "stage.wheel"},
                   {.type = FaultType::kEccentricity, .gear = "stage.wheel"},
+                  {.type = FaultType::kUnbalance, .gear = "stage.pinion"},
                   {.type = FaultType::kSpall, .gear = "stage.pinion", .teeth = {3},
                    .center_diameter_m = 52e-3, .length_m = 2e-3, .width_m = 5e-3},
                   {.type = FaultType::kChip, .gear = "stage.wheel", .teeth = {3},
@@ -158,15 +159,23 @@ TEST(FaultSignatureTest, BrokenToothGivesOneImpulsePerPinionRevolutionAtItsAngle
   }
 }
 
-// |DFT| of a signal at frequency f (mean removed), 2/N-normalised: a sinusoid's amplitude
-double AmplitudeAt(const Signal& s, double f) {
+// DFT of a signal at frequency f (mean removed), 2/N-normalised: a sinusoid's phasor
+std::complex<double> PhasorAt(const Signal& s, double f) {
   double mean = 0.0;
   for (double v : s.samples) mean += v / s.samples.size();
   std::complex<double> acc = 0.0;
   for (std::size_t i = 0; i < s.samples.size(); ++i) {
     acc += (s.samples[i] - mean) * std::polar(1.0, -2.0 * kPi * f * i / s.sample_rate_hz);
   }
-  return 2.0 * std::abs(acc) / s.samples.size();
+  return 2.0 * acc / static_cast<double>(s.samples.size());
+}
+double AmplitudeAt(const Signal& s, double f) { return std::abs(PhasorAt(s, f)); }
+
+// pinion speed of a record [Hz], from its angle channel
+double PinionHz(const Record& r) {
+  const Signal& theta = Channel(r, "pinion.angle");
+  return (theta.samples.back() - theta.samples.front()) /
+         ((theta.samples.size() - 1) / theta.sample_rate_hz) / (2.0 * kPi);
 }
 
 // Runout of the pinion: its centre distance varies as e cos(θ1 + φ − α_w), so the start of
@@ -182,9 +191,7 @@ TEST(FaultSignatureTest, EccentricityRaisesSidebandsAtMeshFrequencyPlusMinusShaf
           {.type = FaultType::kEccentricity, .gear = "stage.pinion", .amount_m = e_um * 1e-6});
     }
     const Record r = Simulated(list, 1.0);
-    const Signal& theta = Channel(r, "pinion.angle");
-    const double f1 = (theta.samples.back() - theta.samples.front()) /
-                      ((theta.samples.size() - 1) / theta.sample_rate_hz) / (2.0 * kPi);
+    const double f1 = PinionHz(r);
     // trim to 16 whole revolutions
     Signal v = Channel(r, "A.velocity");
     v.samples.resize(static_cast<std::size_t>(std::floor(16.0 / f1 * v.sample_rate_hz)));
@@ -380,6 +387,41 @@ TEST(FaultSignatureTest, TipReliefFlattensTheTransmissionErrorAtTheDesignLoad) {
   for (FaultSpec& f : roots.faults) f.type = FaultType::kRootRelief;
   // (to the node rounding of the mirrored tables, amplified by the adaptive steps: 1e-3)
   EXPECT_NEAR(MeshHarmonic(Simulated(roots, 0.07), "mesh.dte", 1), a1, 1e-3 * a1);
+}
+
+// Mass unbalance U of the pinion: a force U ω² turning with it. The rig is linear about its
+// operating point for a few newtons (U ω² = 10 N at 1000 g mm against ~800 N of mesh force), so
+// the response at the pinion frequency, less the healthy record's, scales with U and turns with
+// the unbalance phase: twice U gives twice the phasor, φ_u + 90° the phasor times i.
+TEST(FaultSignatureTest, UnbalanceGivesAOncePerRevolutionResponseLinearInUAndPhase) {
+  auto run = [](double u_g_mm, double phase_deg) {
+    FaultList list{kFaultsSchema, {}};
+    if (u_g_mm > 0.0) {
+      list.faults.push_back({.type = FaultType::kUnbalance, .gear = "stage.pinion",
+                             .phase_rad = phase_deg * units::kDeg,
+                             .unbalance_kg_m = u_g_mm * kGMm.factor});
+    }
+    return Simulated(list, 1.0);
+  };
+  const Record healthy = run(0.0, 0.0);
+  const double f1 = PinionHz(healthy);
+  Signal base = Channel(healthy, "A.velocity");
+  const std::size_t n = static_cast<std::size_t>(std::floor(16.0 / f1 * base.sample_rate_hz));
+  base.samples.resize(n);
+  const std::complex<double> h = PhasorAt(base, f1);
+  auto response = [&](const Record& r) {
+    Signal v = Channel(r, "A.velocity");
+    v.samples.resize(n);
+    return PhasorAt(v, f1) - h;
+  };
+  const std::complex<double> r1 = response(run(500.0, 0.0));
+  const std::complex<double> r2 = response(run(1000.0, 0.0));
+  const std::complex<double> r3 = response(run(1000.0, 90.0));
+  ASSERT_GT(std::abs(r2), 10.0 * std::abs(h));  // the unbalance line stands out of the healthy one
+  EXPECT_NEAR(std::abs(r2 / r1), 2.0, 0.06);
+  EXPECT_NEAR(std::arg(r2 / r1), 0.0, 0.03);
+  EXPECT_NEAR(std::abs(r3 / r2), 1.0, 0.03);
+  EXPECT_NEAR(std::arg(r3 / r2), 0.5 * kPi, 0.03);
 }
 
 }  // namespace

@@ -189,6 +189,16 @@ TEST(DrivetrainTest, Rk4BeyondItsStabilityLimitFailsWithTimeAndAdvice) {
 
 // ---- validation messages ----
 
+TEST(DrivetrainTest, RejectsUnbalanceOnABodyWithoutBearings) {
+  const GearboxSpec g = TwoGearBox(0.0, 20.0, 40.0);
+  MeshPerturbation p;
+  p.pinion.unbalance_kg_m = 1e-4;
+  EXPECT_THAT([&] { Assemble(g, g.rigs[0], {p}, "rigs[0]"); },
+              ::testing::ThrowsMessage<InvalidInput>(HasSubstr(
+                  "rigs[0].meshes[0].pinion.unbalance_kg_m = 0.0001 [kg m]: body 'pinion' has no "
+                  "bearing, so no lateral degrees of freedom to carry the rotating force")));
+}
+
 void ExpectRejected(GearboxSpec g, const std::string& message) {
   EXPECT_THAT([&] { Validate(g); }, ::testing::ThrowsMessage<InvalidInput>(HasSubstr(message)));
 }
