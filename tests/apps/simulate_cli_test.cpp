@@ -73,6 +73,28 @@ TEST(SimulateCli, FaultsAreLabelledInSummaryAndRecord) {
   EXPECT_THAT(bad.out, HasSubstr("fzg-c.yaml:"));
 }
 
+// every fault type at once, from a YAML file through the CLI: one label per fault, in order
+TEST(SimulateCli, EveryFaultTypeCombinedRunsAndIsLabelled) {
+  const auto r = Gearsim("simulate --preset single-stage --duration-s 0.02 --json --faults "
+                         GEARSIM_SOURCE_DIR "/configs/simulations/every-fault-type.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::size_t at = 0;
+  for (const char* label :
+       {"\"pitch gear=stage.wheel grade=6", "\"profile_slope gear=stage.pinion amount_um=3\"",
+        "\"lead_slope gear=stage.wheel amount_um=4\"", "\"crack gear=stage.pinion teeth=[2]",
+        "\"chip gear=stage.wheel teeth=[10]", "\"broken_tooth gear=stage.wheel teeth=[20]\"",
+        "\"wear gear=stage.pinion amount_um=1.5 shape=archard\"",
+        "\"eccentricity gear=stage.wheel amount_um=10 phase_deg=30\"",
+        "\"spall gear=stage.pinion teeth=[5]", "\"profile_form gear=stage.wheel",
+        "\"tip_relief gear=stage.pinion", "\"root_relief gear=stage.wheel",
+        "\"crowning gear=stage.pinion amount_um=3\"",
+        "\"unbalance gear=stage.pinion unbalance_g_mm=500 phase_deg=0\""}) {
+    const std::size_t pos = r.out.find(label, at);
+    ASSERT_NE(pos, std::string::npos) << label << " (in order) in\n" << r.out;
+    at = pos;
+  }
+}
+
 TEST(SimulateCli, ExampleFileRuns) {
   const auto r = Gearsim("simulate " GEARSIM_SOURCE_DIR
                          "/configs/simulations/single-stage.yaml --duration-s 0.02");
