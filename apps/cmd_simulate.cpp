@@ -74,8 +74,10 @@ CommandBody RegisterSimulate(CLI::App& cmd) {
   struct Options {
     std::string file, preset, rig, output, integrator, speed_body, faults_file;
     double speed_rpm{}, load_mpa{}, torque_n_m{}, duration_s{}, settle_s{}, fs_hz{};
+    int substeps{};
     bool json{false};
-    CLI::Option *speed{}, *load{}, *torque{}, *duration{}, *settle{}, *fs{}, *integ{}, *body{};
+    CLI::Option *speed{}, *load{}, *torque{}, *duration{}, *settle{}, *fs{}, *integ{}, *body{},
+        *sub{};
   };
   auto o = std::make_shared<Options>();
   cmd.add_option("FILE", o->file,
@@ -100,6 +102,8 @@ CommandBody RegisterSimulate(CLI::App& cmd) {
                             "rk4 (fixed step on the output grid), or CVODE adams / bdf "
                             "(error-controlled by rtol, atol_um)")
                  ->check(CLI::IsMember({"rk4", "adams", "bdf"}));
+  o->sub = cmd.add_option("--substeps", o->substeps,
+                          "rk4 steps per output sample (0 = from the model's stability bound)");
   cmd.add_option("-o,--output", o->output, "Write the record to this HDF5 file (atomically)");
   cmd.add_option("--faults", o->faults_file,
                  "Fault list (schema gearsim.faults/1, docs/faults.md); overrides the file's")
@@ -142,6 +146,7 @@ CommandBody RegisterSimulate(CLI::App& cmd) {
     if (o->duration->count()) spec.duration_s = o->duration_s;
     if (o->settle->count()) spec.settle_s = o->settle_s;
     if (o->fs->count()) spec.sample_rate_hz = o->fs_hz;
+    if (o->sub->count()) spec.substeps = o->substeps;
     if (o->integ->count()) {
       spec.integrator = o->integrator == "bdf"     ? sim::Integrator::kBdf
                         : o->integrator == "rk4" ? sim::Integrator::kRk4
@@ -227,7 +232,8 @@ CommandBody RegisterSimulate(CLI::App& cmd) {
       for (const auto& [name, rms] : sensors) {
         j["sensors"].push_back({{"name", name}, {"velocity_rms_m_s", Num(rms)}});
       }
-      j["solver"] = {{"steps", rec.stats.steps},
+      j["solver"] = {{"substeps", rec.stats.substeps},
+                     {"steps", rec.stats.steps},
                      {"rhs_evals", rec.stats.rhs_evals},
                      {"error_test_failures", rec.stats.error_test_failures},
                      {"nonlinear_failures", rec.stats.nonlinear_failures},
@@ -248,10 +254,17 @@ CommandBody RegisterSimulate(CLI::App& cmd) {
     for (const auto& [name, rms] : sensors) {
       fmt::print("sensor {}: RMS velocity {:.4g} m/s\n", name, rms);
     }
-    fmt::print("solver: {} steps, {} RHS evaluations, {} error-test failures, {} nonlinear "
-               "failures, {:.2f} s wall\n",
-               rec.stats.steps, rec.stats.rhs_evals, rec.stats.error_test_failures,
-               rec.stats.nonlinear_failures, rec.stats.wall_s);
+    if (rec.stats.substeps > 0) {
+      fmt::print("solver: rk4, {} step(s) per sample, {} steps, {} RHS evaluations, {:.2f} s wall "
+                 "({:.1f}x real time)\n",
+                 rec.stats.substeps, rec.stats.steps, rec.stats.rhs_evals, rec.stats.wall_s,
+                 rec.stats.wall_s > 0 ? (spec.duration_s + spec.settle_s) / rec.stats.wall_s : 0.0);
+    } else {
+      fmt::print("solver: {} steps, {} RHS evaluations, {} error-test failures, {} nonlinear "
+                 "failures, {:.2f} s wall\n",
+                 rec.stats.steps, rec.stats.rhs_evals, rec.stats.error_test_failures,
+                 rec.stats.nonlinear_failures, rec.stats.wall_s);
+    }
     for (const std::string& w : rec.warnings) fmt::print("warning: {}\n", w);
     if (!o->output.empty()) fmt::print("wrote {}\n", o->output);
     return 0;

@@ -333,6 +333,7 @@ void RecordWriter::Finish(const sim::Record& rec, const RecordProvenance& p) {
     Handle g = w.Group(f, "solver", "/solver");
     w.AttrInt(g.get(), "steps", rec.stats.steps, "/solver");
     w.AttrInt(g.get(), "rhs_evals", rec.stats.rhs_evals, "/solver");
+    w.AttrInt(g.get(), "substeps", rec.stats.substeps, "/solver");
     w.AttrInt(g.get(), "error_test_failures", rec.stats.error_test_failures, "/solver");
     w.AttrInt(g.get(), "nonlinear_failures", rec.stats.nonlinear_failures, "/solver");
     w.AttrDouble(g.get(), "wall_s", rec.stats.wall_s, "/solver");

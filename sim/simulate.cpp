@@ -446,6 +446,7 @@ Record Simulate(const Model& model, const SimulateOptions& o) {
     rec.meshes.push_back(ms);
   }
   rec.stats = rk ? rk->Stats() : cv->Stats();
+  rec.stats.substeps = static_cast<int>(substeps);
   rec.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return rec;
 }

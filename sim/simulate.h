@@ -40,6 +40,7 @@ struct SimulateOptions {
 /// Solver statistics (SUNDIALS examples' habit).
 struct SolverStats {
   long steps{}, rhs_evals{}, error_test_failures{}, nonlinear_failures{};
+  int substeps{};   ///< rk4: steps per output sample; 0 for CVODE.
   double wall_s{};
 };
 

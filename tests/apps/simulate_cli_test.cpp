@@ -95,6 +95,21 @@ TEST(SimulateCli, EveryFaultTypeCombinedRunsAndIsLabelled) {
   }
 }
 
+// rk4 substeps from the CLI reach the summary; out of range is a config error
+TEST(SimulateCli, SubstepsOptionReachesTheSolver) {
+  const auto r = Gearsim("simulate --preset single-stage --duration-s 0.01 --settle-s 0 "
+                         "--substeps 3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("\"substeps\": 3"));
+  EXPECT_THAT(r.out, HasSubstr("\"samples\": 781"));  // round(0.01 s × 78125 Hz)
+  EXPECT_THAT(r.out, HasSubstr("\"steps\": 2340"));   // 3 × (781 − 1): no settle steps
+  const auto t = Gearsim("simulate --preset single-stage --duration-s 0.01 --substeps 2");
+  EXPECT_THAT(t.out, HasSubstr("solver: rk4, 2 step(s) per sample"));
+  const auto bad = Gearsim("simulate --preset single-stage --substeps 5000");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.out, HasSubstr("substeps = 5000: must be in 0…1000 (0 = automatic)"));
+}
+
 TEST(SimulateCli, ExampleFileRuns) {
   const auto r = Gearsim("simulate " GEARSIM_SOURCE_DIR
                          "/configs/simulations/single-stage.yaml --duration-s 0.02");
