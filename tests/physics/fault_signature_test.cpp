@@ -361,6 +361,22 @@ TEST(FaultSignatureTest, ArchardWearChangesTheMeshHarmonicsUniformWearDoesNot) {
 // the single-contact value: the TE no longer steps at pair entry. The PE pair stiffness varies
 // along the path, so the residual is not zero; expect the mesh-frequency TE to fall by half
 // at least, and the force ripple with it.
+// the relief of the test below, for the design load of the single-stage rig's brake (50 N m)
+FaultList DesignTipRelief() {
+  const sim::StiffnessReport rep = sim::BuildStiffness(Box().pairs.at(0), "pairs[0]");
+  const sim::PairGeometry& g = rep.geometry;
+  const double t1 = 50.0 * g.pinion.teeth / g.wheel.teeth;  // brake torque to the pinion
+  const double force = t1 / (0.5 * g.pinion.base_diameter_m);
+  const double k_single = PairStiffness(rep, (2.0 * g.s_c_m - g.s_a_m - g.s_e_m) / g.path_of_contact_m);
+  const double c = force / k_single;
+  const double length = (g.eps_alpha - 1.0) * g.transverse_base_pitch_m;
+  return {kFaultsSchema,
+          {{.type = FaultType::kTipRelief, .gear = "stage.pinion", .amount_m = c,
+            .shape = FaultShape::kLinear, .roll_length_m = length},
+           {.type = FaultType::kTipRelief, .gear = "stage.wheel", .amount_m = c,
+            .shape = FaultShape::kLinear, .roll_length_m = length}}};
+}
+
 TEST(FaultSignatureTest, TipReliefFlattensTheTransmissionErrorAtTheDesignLoad) {
   const sim::StiffnessReport rep = sim::BuildStiffness(Box().pairs.at(0), "pairs[0]");
   const sim::PairGeometry& g = rep.geometry;
@@ -422,6 +438,32 @@ TEST(FaultSignatureTest, UnbalanceGivesAOncePerRevolutionResponseLinearInUAndPha
   EXPECT_NEAR(std::arg(r2 / r1), 0.0, 0.03);
   EXPECT_NEAR(std::abs(r3 / r2), 1.0, 0.03);
   EXPECT_NEAR(std::arg(r3 / r2), 0.5 * kPi, 0.03);
+}
+
+// The static limit with the real (stepped) mesh stiffness: without relief the low-speed K_c is
+// the pair-entry stiffness jump (docs/model.md, "K_c in the static limit"); with the designer's
+// tip relief of the design load the entering pair takes its load gradually, so K_c → 1. At
+// 300 rpm the mesh frequency (85 Hz) is 55× below the mesh mode. Measured: 1.545 healthy,
+// 1.029 relieved (1.028 at 970 rpm: what remains does not scale with speed; it is the ringing
+// of the mesh mode at the kinks of the linear relief, where the TE's slope jumps).
+TEST(FaultSignatureTest, DesignTipReliefBringsTheLowSpeedDynamicFactorToOne) {
+  auto run = [](const FaultList& faults) {
+    sim::RigSpec rig = Box().rigs.at(0);
+    rig.motor.speed.speed_rad_s = 300.0 * units::kRpm;
+    const FaultedPairs faulted = ToPerturbations(faults, Box());
+    const sim::Model model = sim::Assemble(Box(), rig, ForRig(faulted, rig), "rigs[0]");
+    sim::SimulateOptions o;
+    o.settle_s = 0.1;
+    o.duration_s = 0.3;
+    return sim::Simulate(model, o);
+  };
+  const Record healthy = run({});
+  const Record relieved = run(DesignTipRelief());
+  ASSERT_GE(relieved.meshes[0].intervals, 20);
+  EXPECT_GT(healthy.meshes[0].dynamic_factor, 1.2);
+  EXPECT_LT(relieved.meshes[0].dynamic_factor, 1.05)
+      << "healthy " << healthy.meshes[0].dynamic_factor;
+  EXPECT_GE(relieved.meshes[0].dynamic_factor, 1.0);
 }
 
 }  // namespace
