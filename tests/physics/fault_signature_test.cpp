@@ -354,14 +354,7 @@ TEST(FaultSignatureTest, ArchardWearChangesTheMeshHarmonicsUniformWearDoesNot) {
   }
 }
 
-// Tip relief on both gears, linear, of the single-pair static deflection δ_s = F/k_s over the
-// double-contact length (εα − 1) p_bt. In double contact at ξ ∈ [0, 1] of that length the
-// entering pair (wheel tip) is relieved by C(1 − ξ), the leaving one (pinion tip) by Cξ, so
-// with equal pair stiffness k_s: k(δ − C(1 − ξ)) + k(δ − Cξ) = F → δ = F/(2k_s) + C/2 = δ_s,
-// the single-contact value: the TE no longer steps at pair entry. The PE pair stiffness varies
-// along the path, so the residual is not zero; expect the mesh-frequency TE to fall by half
-// at least, and the force ripple with it.
-// the relief of the test below, for the design load of the single-stage rig's brake (50 N m)
+// the design tip relief for the single-stage rig's brake load (50 N m), derived below
 FaultList DesignTipRelief() {
   const sim::StiffnessReport rep = sim::BuildStiffness(Box().pairs.at(0), "pairs[0]");
   const sim::PairGeometry& g = rep.geometry;
@@ -377,19 +370,15 @@ FaultList DesignTipRelief() {
             .shape = FaultShape::kLinear, .roll_length_m = length}}};
 }
 
+// Tip relief on both gears, linear, of the single-pair static deflection δ_s = F/k_s over the
+// double-contact length (εα − 1) p_bt. In double contact at ξ ∈ [0, 1] of that length the
+// entering pair (wheel tip) is relieved by C(1 − ξ), the leaving one (pinion tip) by Cξ, so
+// with equal pair stiffness k_s: k(δ − C(1 − ξ)) + k(δ − Cξ) = F → δ = F/(2k_s) + C/2 = δ_s,
+// the single-contact value: the TE no longer steps at pair entry. The PE pair stiffness varies
+// along the path, so the residual is not zero; expect the mesh-frequency TE to fall by half
+// at least, and the force ripple with it.
 TEST(FaultSignatureTest, TipReliefFlattensTheTransmissionErrorAtTheDesignLoad) {
-  const sim::StiffnessReport rep = sim::BuildStiffness(Box().pairs.at(0), "pairs[0]");
-  const sim::PairGeometry& g = rep.geometry;
-  const double t1 = 50.0 * g.pinion.teeth / g.wheel.teeth;  // brake torque to the pinion
-  const double force = t1 / (0.5 * g.pinion.base_diameter_m);
-  const double k_single = PairStiffness(rep, (2.0 * g.s_c_m - g.s_a_m - g.s_e_m) / g.path_of_contact_m);
-  const double c = force / k_single;
-  const double length = (g.eps_alpha - 1.0) * g.transverse_base_pitch_m;
-  FaultList relief{kFaultsSchema,
-                   {{.type = FaultType::kTipRelief, .gear = "stage.pinion", .amount_m = c,
-                     .shape = FaultShape::kLinear, .roll_length_m = length},
-                    {.type = FaultType::kTipRelief, .gear = "stage.wheel", .amount_m = c,
-                     .shape = FaultShape::kLinear, .roll_length_m = length}}};
+  const FaultList relief = DesignTipRelief();
   const Record healthy = Simulated({}, 0.07);
   const Record relieved = Simulated(relief, 0.07);
   const double a0 = MeshHarmonic(healthy, "mesh.dte", 1);
