@@ -40,6 +40,10 @@
 ///   (DTE) channel is δ; in the rigid limit δ → 0. A pair's deflection is δ − e_jm, e_jm the
 ///   pair's deviation from MeshPerturbation (positive = material missing, less compression).
 ///   Back-flank contact when δ − e_jm < −j_bt (j_bt the backlash along the line of action).
+///   Runout e of a gear (phase φ): e_jm gains e sin(θ + φ), and the start of contact s_A moves
+///   by Δa / sin α_w with Δa = e cos(θ + φ − α_w) (θ the gear's own angle; both gears' terms add).
+///   Mass unbalance U (phase φ_u) of a gear: the force U ω² (cos(θ + φ_u), sin(θ + φ_u)) on
+///   its body's (x, y).
 ///
 /// Forces and torques of a mesh with total normal force F (≥ 0 on the drive flanks)
 ///   on the pinion: −F e, torque −r_b1 F;   on the wheel: +F e, torque −r_b2 F.
