@@ -374,6 +374,10 @@ Record Simulate(const Model& model, const SimulateOptions& o) {
   }
 
   const long nsamples = static_cast<long>(std::llround(o.duration_s * o.sample_rate_hz));
+  // slip of a speed-following motor beyond its breakdown slip: stalled or pulled out of step
+  const MotorElement& mo = model.motor;
+  const bool watch_slip = mo.body >= 0 && mo.model == MotorModel::kKloss;
+  double slip_sum = 0.0, set_sum = 0.0;
   std::vector<double> out(nch);
   for (auto& s : rec.channels) s.samples.reserve(o.on_chunk ? o.chunk_samples : nsamples);
   for (long i = 0; i < nsamples; ++i) {
@@ -382,6 +386,11 @@ Record Simulate(const Model& model, const SimulateOptions& o) {
     if (cv && (i > 0 || o.settle_s > 0.0)) cv->Advance(t);
     const auto x = rk ? rk->State() : cv->State();
     EvalOutputs(model, t, x, out_ws, out);
+    if (watch_slip) {
+      const double set = SpeedSetPoint(mo.speed, t);
+      slip_sum += set - x[model.num_q + mo.body];
+      set_sum += set;
+    }
     for (std::size_t c = 0; c < nch; ++c) rec.channels[c].samples.push_back(out[c]);
     for (Marker& mk : markers) {
       const double count = std::floor(std::abs(out[mk.angle_channel]) / mk.period);
@@ -433,6 +442,22 @@ Record Simulate(const Model& model, const SimulateOptions& o) {
   if (o.on_chunk && !rec.channels.front().samples.empty()) {
     o.on_chunk(rec.channels);
     for (auto& s : rec.channels) s.samples.clear();
+  }
+  if (watch_slip && nsamples > 0) {
+    // beyond the breakdown slip the Kloss curve falls (pulled out); a slip of more than half
+    // the set point means the rotor turns at less than half its speed (stalled: at a low supply
+    // frequency the slip the load needs, ~T ω_k / (2 T_k), can exceed the set speed itself)
+    const double slip = slip_sum / static_cast<double>(nsamples);
+    const double set = set_sum / static_cast<double>(nsamples);
+    if (std::abs(slip) > mo.breakdown_slip_speed_rad_s || std::abs(slip) > 0.5 * std::abs(set)) {
+      const double rpm = units::kRpm.factor;
+      rec.warnings.push_back(StrCat(
+          "motor: mean speed ", FormatNumber((set - slip) / rpm), " rpm against the set point ",
+          FormatNumber(set / rpm), " rpm (slip ", FormatNumber(slip / rpm),
+          " rpm, breakdown slip ", FormatNumber(mo.breakdown_slip_speed_rad_s / rpm),
+          " rpm): the motor has stalled or pulled out under this load; raise the speed, lower "
+          "the load, or use a constant-torque or table motor"));
+    }
   }
   for (const Marker& mk : markers) rec.events.emplace_back(rec.channels[mk.channel].name, mk.times);
   for (std::size_t m = 0; m < model.meshes.size(); ++m) {

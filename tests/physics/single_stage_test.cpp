@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Whole-rig physics checks on the single-stage preset (configs/single-stage.yaml).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -221,6 +222,25 @@ TEST(SingleStagePhysics, Rk4AgreesWithErrorControlledAdams) {
     const double ra = Rms(*rk.rec.Find(name)), rb = Rms(*ad.rec.Find(name));
     EXPECT_NEAR(ra, rb, 0.01 * rb) << name;
   }
+}
+
+// A Kloss motor at a low supply frequency cannot carry a load whose slip ~T ω_k/(2 T_k) exceeds
+// the set speed: the rotor stalls and the summary says so (and not at the rig's own point).
+TEST(SingleStagePhysics, StalledMotorIsReportedInTheWarnings) {
+  GearboxSpec g = Preset();
+  RigSpec& r = g.rigs[0];
+  r.motor.speed.speed_rad_s = 30.0 * units::kRpm;
+  r.load.law = LoadLaw::kConstant;
+  r.load.torque_n_m = 100.0 * 38.0 / 17.0;  // 100 N m at the pinion
+  const Model model = Assemble(g, r, {}, "rigs[0]");
+  SimulateOptions o;
+  o.settle_s = 0.05;
+  o.duration_s = 0.2;
+  const Record stalled = Simulate(model, o);
+  ASSERT_FALSE(stalled.warnings.empty());
+  EXPECT_THAT(stalled.warnings.back(), ::testing::HasSubstr("the motor has stalled or pulled out"));
+  const RigRun normal = RunAt(1000.0, 0.05, false);
+  for (const std::string& w : normal.rec.warnings) EXPECT_EQ(w.find("motor:"), std::string::npos) << w;
 }
 
 }  // namespace
