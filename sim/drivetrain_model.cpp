@@ -223,9 +223,23 @@ struct BearingTotals {
   double radial_n{}, potential{}, dissipated{};
 };
 
+// displacement and velocity of a bearing's seat: (x + z β_y, y − z β_x) on a tilting body
+struct BearingMotion {
+  double x, y, vx, vy;
+};
+BearingMotion MotionAt(const BearingElement& b, const double* q, const double* v) {
+  BearingMotion m{q[b.lateral], q[b.lateral + 1], v[b.lateral], v[b.lateral + 1]};
+  if (b.tilt >= 0) {
+    m.x += b.z * q[b.tilt + 1];
+    m.y -= b.z * q[b.tilt];
+    m.vx += b.z * v[b.tilt + 1];
+    m.vy -= b.z * v[b.tilt];
+  }
+  return m;
+}
+
 BearingTotals EvalBearing(const BearingElement& b, const double* q, const double* v, double* f) {
-  const double x = q[b.lateral], y = q[b.lateral + 1];
-  const double vx = v[b.lateral], vy = v[b.lateral + 1];
+  const auto [x, y, vx, vy] = MotionAt(b, q, v);
   const double w = v[b.body];
   BearingTotals r;
   const double dr = std::sqrt(x * x + y * y);
@@ -245,6 +259,10 @@ BearingTotals EvalBearing(const BearingElement& b, const double* q, const double
   if (f != nullptr) {
     f[b.lateral] += fx;
     f[b.lateral + 1] += fy;
+    if (b.tilt >= 0) {  // generalised forces of the tilts: ∂x_b/∂β_y = z, ∂y_b/∂β_x = −z
+      f[b.tilt + 1] += b.z * fx;
+      f[b.tilt] -= b.z * fy;
+    }
     f[b.body] -= tf;
   }
   return r;
@@ -360,6 +378,10 @@ void Accelerations(const Model& model, const double* v, const double* f, double*
       xdot[nq + b.lateral] = f[b.lateral] / b.mass_kg;
       xdot[nq + b.lateral + 1] = f[b.lateral + 1] / b.mass_kg;
     }
+    if (b.tilt >= 0) {
+      xdot[nq + b.tilt] = f[b.tilt] / b.tilt_inertia;
+      xdot[nq + b.tilt + 1] = f[b.tilt + 1] / b.tilt_inertia;
+    }
   }
 }
 
@@ -401,6 +423,9 @@ EnergyRates EvalEnergy(const Model& model, double t, std::span<const double> x, 
     if (b.lateral >= 0) {
       e.stored_j += 0.5 * b.mass_kg * (v[b.lateral] * v[b.lateral] +
                                        v[b.lateral + 1] * v[b.lateral + 1]);
+    }
+    if (b.tilt >= 0) {
+      e.stored_j += 0.5 * b.tilt_inertia * (v[b.tilt] * v[b.tilt] + v[b.tilt + 1] * v[b.tilt + 1]);
     }
   }
   for (const ShaftElement& s : model.shafts) {
@@ -452,6 +477,9 @@ void EvalOutputs(const Model& model, double t, std::span<const double> x, Worksp
       e.stored_j += 0.5 * b.mass_kg * (v[b.lateral] * v[b.lateral] +
                                        v[b.lateral + 1] * v[b.lateral + 1]);
     }
+    if (b.tilt >= 0) {
+      e.stored_j += 0.5 * b.tilt_inertia * (v[b.tilt] * v[b.tilt] + v[b.tilt + 1] * v[b.tilt + 1]);
+    }
   }
   for (const ShaftElement& s : model.shafts) {
     const double phi = q[s.from] - q[s.to] + s.preload_rad;
@@ -478,9 +506,11 @@ void EvalOutputs(const Model& model, double t, std::span<const double> x, Worksp
   }
   for (int bi : model.recorded_bearings) {
     const BearingElement& b = model.bearings[bi];
-    out[k++] = q[b.lateral];
-    out[k++] = v[b.lateral];
-    out[k++] = ws.xdot[nq + b.lateral];
+    // at the bearing's seat (x + z β_y on a tilting body), in the mesh-force direction
+    const BearingMotion mo = MotionAt(b, q, v);
+    out[k++] = mo.x;
+    out[k++] = mo.vx;
+    out[k++] = ws.xdot[nq + b.lateral] + (b.tilt >= 0 ? b.z * ws.xdot[nq + b.tilt + 1] : 0.0);
     out[k++] = ws.bearing_totals[3 * bi];
   }
   if (model.motor.body >= 0) {
@@ -682,14 +712,21 @@ Model Assemble(const GearboxSpec& gearbox, const RigSpec& rig,
   std::map<std::string, int> body_index;
   for (const BodySpec& b : rig.bodies) {
     body_index[b.name] = static_cast<int>(model.bodies.size());
-    model.bodies.push_back(
-        {b.name, b.inertia_kg_m2, b.mass_kg, b.drag_n_m_s_per_rad, -1, 0.0, 0.0, 0.0});
+    model.bodies.push_back({b.name, b.inertia_kg_m2, b.mass_kg, b.drag_n_m_s_per_rad, -1, 0.0,
+                            0.0, 0.0, -1, b.tilt_inertia_kg_m2});
   }
   int nq = static_cast<int>(model.bodies.size());
   for (const BearingSpec& b : rig.bearings) {
     BodyElement& body = model.bodies[body_index[b.body]];
     if (body.lateral < 0) {
       body.lateral = nq;
+      nq += 2;
+    }
+  }
+  // tilts after all lateral DOFs, for bodies that have them and a tilt inertia
+  for (BodyElement& body : model.bodies) {
+    if (body.lateral >= 0 && body.tilt_inertia > 0.0) {
+      body.tilt = nq;
       nq += 2;
     }
   }
@@ -815,10 +852,24 @@ Model Assemble(const GearboxSpec& gearbox, const RigSpec& rig,
     e.force_law = PowerLaw(1.0 / e.exponent);
     e.inv_coeff_m = 1.0 / (units::kUm.factor * e.coeff_um);
     e.energy_factor = 1.0 / (1.0 / e.exponent + 1.0);
+    e.tilt = model.bodies[e.body].tilt;
+    e.z = b.axial_position_m;
     e.c = b.damping_n_s_per_m;
     e.mu = b.friction_coefficient;
     e.d_m = b.mean_diameter_m;
     model.bearings.push_back(e);
+  }
+  for (const BodyElement& body : model.bodies) {
+    if (body.lateral < 0 || body.tilt >= 0) continue;
+    std::vector<double> zs;
+    for (const BearingElement& b : model.bearings) {
+      if (model.bodies[b.body].name == body.name) zs.push_back(b.z);
+    }
+    if (std::any_of(zs.begin(), zs.end(), [&](double z) { return z != zs.front(); })) {
+      model.warnings.push_back(StrCat("body ", body.name, ": bearings at different axial positions "
+                                      "but no tilt_inertia_kg_m2, so they move together with the "
+                                      "gear plane (no tilt)"));
+    }
   }
   const std::string rec = rig.record_bearings;
   for (std::size_t i = 0; i < model.bearings.size(); ++i) {

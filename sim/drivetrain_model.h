@@ -50,6 +50,8 @@ struct BodyElement {
   int lateral{-1};        ///< Index of x in q (y = lateral + 1); −1 = none.
   double speed_ratio{};   ///< Rigid-limit ω_body / ω_reference [-].
   double unbalance_kg_m{}, unbalance_phase_rad{};   ///< From MeshPerturbation (0 = none).
+  int tilt{-1};           ///< Index of β_x in q (β_y = tilt + 1); −1 = no tilt DOFs.
+  double tilt_inertia{};  ///< J_t [kg m²] of the tilts.
 };
 struct ShaftElement {
   std::string name;
@@ -89,6 +91,9 @@ struct BearingElement {
   double inv_coeff_m{};            ///< 1/(coeff · 1 µm) [1/m].
   double energy_factor{};          ///< 1/(1/exponent + 1): stored energy = R δ_r · this.
   double c{}, mu{}, d_m{};
+  int tilt{-1};                    ///< The body's tilt index (−1 = none).
+  double z{};                      ///< Axial position from the gear plane [m]: the bearing
+                                   ///< moves by (x + z β_y, y − z β_x).
 };
 struct MotorElement {
   int body{-1};

@@ -52,6 +52,19 @@ void Validate(const RigSpec& rig, const std::string& path,
     GEARSIM_CHECK_FIELD(b.mass_kg >= 0.0, p, "mass_kg", b.mass_kg, "kg", "must be >= 0");
     GEARSIM_CHECK_FIELD(b.drag_n_m_s_per_rad >= 0.0, p, "drag_n_m_s_per_rad",
                         b.drag_n_m_s_per_rad, "N m s/rad", "must be >= 0");
+    GEARSIM_CHECK_FIELD(b.tilt_inertia_kg_m2 >= 0.0, p, "tilt_inertia_kg_m2",
+                        b.tilt_inertia_kg_m2, "kg m2", "must be >= 0 (0 = no tilt)");
+    if (b.tilt_inertia_kg_m2 > 0.0) {
+      // a tilting body needs bearings at two axial positions, or it has a free rocking mode
+      std::set<double> positions;
+      for (const BearingSpec& br : rig.bearings) {
+        if (br.body == b.name) positions.insert(br.axial_position_m);
+      }
+      GEARSIM_CHECK_FIELD(positions.size() >= 2, p, "tilt_inertia_kg_m2", b.tilt_inertia_kg_m2,
+                          "kg m2",
+                          "a tilting body needs bearings at two or more axial positions "
+                          "(axial_position_mm), or its rocking is unrestrained");
+    }
   }
   for (std::size_t i = 0; i < rig.shafts.size(); ++i) {
     const ShaftSpec& s = rig.shafts[i];

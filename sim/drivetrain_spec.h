@@ -17,12 +17,17 @@ struct BodySpec {
   double inertia_kg_m2{};            ///< J [kg m²], > 0.
   double mass_kg{0.0};               ///< m for lateral DOFs [kg], > 0 when bearings carry it.
   double drag_n_m_s_per_rad{0.0};    ///< Viscous drag to ground k_φ of eqs. (11)–(12), >= 0.
+  /// Transverse moment of inertia about an axis through the gear plane [kg m²], >= 0. > 0 adds
+  /// the tilts (β_x, β_y) of the body on its bearings (which then need two or more axial
+  /// positions); 0 = the body moves parallel to itself.
+  double tilt_inertia_kg_m2{0.0};
   bool operator==(const BodySpec&) const = default;
   template <class A> void Serialize(A& a) {
     a.Visit("name", name);
     a.Visit("inertia_kg_m2", inertia_kg_m2);
     a.Optional("mass_kg", mass_kg);
     a.Optional("drag_n_m_s_per_rad", drag_n_m_s_per_rad);
+    a.Optional("tilt_inertia_kg_m2", tilt_inertia_kg_m2);
   }
 };
 
@@ -102,6 +107,7 @@ struct BearingSpec {
   double damping_n_s_per_m{0.0};        ///< Radial viscous damping [N s/m], >= 0.
   double friction_coefficient{0.0015};  ///< μ of eq. (7) [-], >= 0.
   double mean_diameter_m{0.0};          ///< d_m [m], >= 0.
+  double axial_position_m{0.0};         ///< Along +z from the gear's mid-face plane [m].
   bool operator==(const BearingSpec&) const = default;
   template <class A> void Serialize(A& a) {
     a.Visit("name", name);
@@ -115,6 +121,7 @@ struct BearingSpec {
     a.Optional("damping_n_s_per_m", damping_n_s_per_m);
     a.Optional("friction_coefficient", friction_coefficient);
     a.Optional("mean_diameter_mm", mean_diameter_m, units::kMm);
+    a.Optional("axial_position_mm", axial_position_m, units::kMm);
   }
 };
 

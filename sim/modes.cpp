@@ -25,7 +25,11 @@ Eigen::VectorXd MeshGradient(const Model& model, const MeshElement& m) {
 // secant stiffness c_b = R/δ_r at the static displacement (eq. 4); at zero load the limit of
 // the power law (δ → 0) is infinite for n < 1, so a tiny displacement floor is used
 double BearingSecant(const BearingElement& b, const std::vector<double>& x0) {
-  const double x = x0[b.lateral], y = x0[b.lateral + 1];
+  double x = x0[b.lateral], y = x0[b.lateral + 1];
+  if (b.tilt >= 0) {  // the seat of a tilting body: (x + z β_y, y − z β_x)
+    x += b.z * x0[b.tilt + 1];
+    y -= b.z * x0[b.tilt];
+  }
   const double dr = std::max(std::sqrt(x * x + y * y), 1e-9);
   const double r = std::pow(dr / units::kUm.factor / b.coeff_um, 1.0 / b.exponent);
   return r / dr;
@@ -44,6 +48,10 @@ void LinearisedMatrices(const Model& model, std::vector<double>& mass,
       m(b.lateral, b.lateral) = b.mass_kg;
       m(b.lateral + 1, b.lateral + 1) = b.mass_kg;
     }
+    if (b.tilt >= 0) {
+      m(b.tilt, b.tilt) = b.tilt_inertia;
+      m(b.tilt + 1, b.tilt + 1) = b.tilt_inertia;
+    }
   }
   for (const ShaftElement& s : model.shafts) {
     k(s.from, s.from) += s.k;
@@ -57,8 +65,15 @@ void LinearisedMatrices(const Model& model, std::vector<double>& mass,
   }
   for (const BearingElement& b : model.bearings) {
     const double c = BearingSecant(b, model.x0);
-    k(b.lateral, b.lateral) += c;
-    k(b.lateral + 1, b.lateral + 1) += c;
+    // c (g_x g_xᵀ + g_y g_yᵀ), g_x = ∂x_seat/∂q (1 on x, z on β_y), g_y (1 on y, −z on β_x)
+    Eigen::VectorXd gx = Eigen::VectorXd::Zero(n), gy = Eigen::VectorXd::Zero(n);
+    gx(b.lateral) = 1.0;
+    gy(b.lateral + 1) = 1.0;
+    if (b.tilt >= 0) {
+      gx(b.tilt + 1) = b.z;
+      gy(b.tilt) = -b.z;
+    }
+    k += c * (gx * gx.transpose() + gy * gy.transpose());
   }
   mass.assign(m.data(), m.data() + n * n);
   stiffness.assign(k.data(), k.data() + n * n);  // symmetric: column- = row-major
@@ -81,6 +96,10 @@ ModesReport ComputeModes(const Model& model, int harmonics) {
     if (b.lateral >= 0) {
       rep.dof_names[b.lateral] = b.name + ".x";
       rep.dof_names[b.lateral + 1] = b.name + ".y";
+    }
+    if (b.tilt >= 0) {
+      rep.dof_names[b.tilt] = b.name + ".tilt_x";
+      rep.dof_names[b.tilt + 1] = b.name + ".tilt_y";
     }
   }
   const Eigen::VectorXd& w2 = es.eigenvalues();  // ascending

@@ -8,7 +8,9 @@
 /// Natural frequencies of an assembled drivetrain, linearised about its static operating
 /// point (Model::x0), and the critical speeds where mesh-frequency harmonics meet them.
 ///   K φ = ω² M φ,  M = diag(J, m, m),
-///   K = Σ_shafts k (e_from − e_to)(e_from − e_to)ᵀ + Σ_meshes k̄ g gᵀ + Σ_bearings c_b (e_x e_xᵀ + e_y e_yᵀ),
+///   K = Σ_shafts k (e_from − e_to)(e_from − e_to)ᵀ + Σ_meshes k̄ g gᵀ + Σ_bearings c_b (g_x g_xᵀ + g_y g_yᵀ),
+///   g_x = e_x + z e_βy, g_y = e_y − z e_βx for a bearing at axial position z of a tilting body
+///   (M gains J_t on the tilts), g_x = e_x, g_y = e_y otherwise,
 ///   g = ∂δ/∂q: s r_b1 on θ_pinion, s r_b2 on θ_wheel, +1 on x_pinion, −1 on x_wheel (s = −1 for
 ///   a mirrored mesh), k̄ the mean mesh stiffness; c_b = R/δ_r the bearing's secant stiffness
 ///   at the static radial load R (eq. 4). Friction, damping and the motor are left out.

@@ -9,6 +9,7 @@
 
 #include "datasets/config.h"
 #include "sim/drivetrain_model.h"
+#include "sim/modes.h"
 #include "sim/simulate.h"
 
 namespace gearsim::sim {
@@ -178,18 +179,27 @@ class EnergyBalance : public ::testing::TestWithParam<Integrator> {};
 INSTANTIATE_TEST_SUITE_P(Integrators, EnergyBalance,
                          ::testing::Values(Integrator::kRk4, Integrator::kAdams));
 
+// ∫P_in dt, ∫P_diss dt (trapezoidal) and ΔE of a record
+struct EnergyTotals {
+  double w_in{}, w_d{}, de{};
+};
+EnergyTotals Energies(const Record& rec) {
+  const Signal& pin = *rec.Find("power.input");
+  const Signal& pd = *rec.Find("power.dissipated");
+  const Signal& e = *rec.Find("energy.stored");
+  const double dt = 1.0 / pin.sample_rate_hz;
+  EnergyTotals t;
+  for (std::size_t i = 1; i < pin.samples.size(); ++i) {
+    t.w_in += 0.5 * dt * (pin.samples[i] + pin.samples[i - 1]);
+    t.w_d += 0.5 * dt * (pd.samples[i] + pd.samples[i - 1]);
+  }
+  t.de = e.samples.back() - e.samples.front();
+  return t;
+}
+
 TEST_P(EnergyBalance, OverARunUp) {
   const RigRun run = RunAt(600.0, 0.3, true, GetParam());
-  const Signal& pin = *run.rec.Find("power.input");
-  const Signal& pd = *run.rec.Find("power.dissipated");
-  const Signal& e = *run.rec.Find("energy.stored");
-  const double dt = 1.0 / pin.sample_rate_hz;
-  double w_in = 0, w_d = 0;
-  for (std::size_t i = 1; i < pin.samples.size(); ++i) {
-    w_in += 0.5 * dt * (pin.samples[i] + pin.samples[i - 1]);
-    w_d += 0.5 * dt * (pd.samples[i] + pd.samples[i - 1]);
-  }
-  const double de = e.samples.back() - e.samples.front();
+  const auto [w_in, w_d, de] = Energies(run.rec);
   EXPECT_GT(de, 0.1 * w_in);  // the run-up stores a fair share (~12 %) of the input
   EXPECT_NEAR(w_in, w_d + de, kEnergyTol * w_in) << "W_in " << w_in << " W_d " << w_d << " dE " << de;
 }
@@ -241,6 +251,54 @@ TEST(SingleStagePhysics, StalledMotorIsReportedInTheWarnings) {
   EXPECT_THAT(stalled.warnings.back(), ::testing::HasSubstr("the motor has stalled or pulled out"));
   const RigRun normal = RunAt(1000.0, 0.05, false);
   for (const std::string& w : normal.rec.warnings) EXPECT_EQ(w.find("motor:"), std::string::npos) << w;
+}
+
+// The pinion on a tilting shaft between bearings A (z = −a) and B (z = +b): the mesh force F
+// acts in the gear plane, so statics (a rigid body on two supports, whatever the bearing law)
+// split it by the lever rule, F b/(a + b) on A and F a/(a + b) on B; the seats then move
+// differently, the modes gain the two tilts, and the energy still balances.
+TEST(SingleStagePhysics, TiltingShaftSplitsTheBearingLoadsByTheLeverRule) {
+  GearboxSpec g = Preset();
+  RigSpec& r = g.rigs[0];
+  r.meshes[0].friction_coefficient = 0.0;  // no force across the line of action
+  const double a = 0.03, b = 0.06;
+  for (BodySpec& body : r.bodies) {
+    if (body.name == "pinion") body.tilt_inertia_kg_m2 = 2.0e-3;
+  }
+  for (BearingSpec& br : r.bearings) {
+    if (br.name == "A") br.axial_position_m = -a;
+    if (br.name == "B") br.axial_position_m = b;
+  }
+  r.record_bearings = "A, B";
+  const Model model = Assemble(g, r, {}, "rigs[0]");
+  ASSERT_GE(model.bodies[1].tilt, 0);
+  Workspace ws = MakeWorkspace(model);
+  std::vector<double> out(model.channels.size());
+  EvalOutputs(model, 0.0, model.x0, ws, out);
+  auto channel = [&](const std::string& name) {
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (model.channels[i].name == name) return out[i];
+    }
+    ADD_FAILURE() << name;
+    return 0.0;
+  };
+  const double f = channel("mesh.force");
+  EXPECT_NEAR(channel("A.force"), f * b / (a + b), 1e-6 * f);
+  EXPECT_NEAR(channel("B.force"), f * a / (a + b), 1e-6 * f);
+  EXPECT_GT(std::abs(channel("A.displacement")), 1.2 * std::abs(channel("B.displacement")));
+  const ModesReport modes = ComputeModes(model, 1);
+  EXPECT_EQ(modes.modes.size(), static_cast<std::size_t>(model.num_q));
+  EXPECT_EQ(modes.dof_names[model.bodies[1].tilt], "pinion.tilt_x");
+  EXPECT_EQ(modes.dof_names[model.bodies[1].tilt + 1], "pinion.tilt_y");
+
+  SimulateOptions o;
+  o.settle_s = 0.02;
+  o.duration_s = 0.1;
+  const Record rec = Simulate(model, o);
+  const auto [w_in, w_d, de] = Energies(rec);
+  EXPECT_NEAR(w_in, w_d + de, kEnergyTol * w_in);
+  const double ra = Mean(*rec.Find("A.force")), rb = Mean(*rec.Find("B.force"));
+  EXPECT_NEAR(ra / rb, b / a, 0.01 * b / a);  // and on average while running
 }
 
 }  // namespace

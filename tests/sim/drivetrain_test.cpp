@@ -222,6 +222,30 @@ TEST(DrivetrainTest, RejectsBearingWithoutRollingElements) {
                     "rolling elements");
 }
 
+TEST(DrivetrainTest, RejectsTiltWithoutTwoBearingPositions) {
+  GearboxSpec g = TwoGearBox(0.0, 20.0, 40.0);
+  g.rigs[0].bodies[0].mass_kg = 1.0;
+  g.rigs[0].bodies[0].tilt_inertia_kg_m2 = 1e-3;
+  BearingSpec b;
+  b.name = "A";
+  b.body = "pinion";
+  b.rolling_elements = 9;
+  b.rolling_element_diameter_m = 0.009;
+  b.axial_position_m = 0.02;
+  g.rigs[0].bearings = {b, b};
+  g.rigs[0].bearings[1].name = "B";
+  ExpectRejected(g, "rigs[0].bodies[0].tilt_inertia_kg_m2 = 0.001 [kg m2]: a tilting body needs "
+                    "bearings at two or more axial positions");
+  g.rigs[0].bodies[0].tilt_inertia_kg_m2 = -1.0;
+  ExpectRejected(g, "rigs[0].bodies[0].tilt_inertia_kg_m2 = -1 [kg m2]: must be >= 0 (0 = no tilt)");
+  // two positions without a tilt inertia: accepted, with a warning that they move together
+  g.rigs[0].bodies[0].tilt_inertia_kg_m2 = 0.0;
+  g.rigs[0].bearings[1].axial_position_m = -0.02;
+  const Model m = Assemble(g, g.rigs[0], {}, "rigs[0]");
+  ASSERT_FALSE(m.warnings.empty());
+  EXPECT_THAT(m.warnings.back(), HasSubstr("body pinion: bearings at different axial positions"));
+}
+
 TEST(DrivetrainTest, RejectsSpeedProfileBeyondTheMotor) {
   GearboxSpec g = TwoGearBox(0.0, 20.0, 40.0);
   MotorSpec& m = g.rigs[0].motor;
