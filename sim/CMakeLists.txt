@@ -15,3 +15,5 @@ gearsim_module(sim
 )
 target_link_libraries(gearsim_sim PUBLIC gearsim::common Eigen3::Eigen)
 target_link_libraries(gearsim_sim PRIVATE gearsim::sundials)
+# the right-hand side's sqrt and friends never need errno: let them inline (no call, no branch)
+target_compile_options(gearsim_sim PRIVATE -fno-math-errno)
