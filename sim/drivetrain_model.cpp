@@ -396,6 +396,27 @@ void EvalDerivatives(const Model& model, double t, std::span<const double> x,
 
 namespace {
 
+// kinetic energy (rotation, translation, tilt) and drag dissipation of body i
+void AddBodyEnergy(const BodyElement& b, std::size_t i, const double* v, EnergyRates& e) {
+  e.stored_j += 0.5 * b.inertia_kg_m2 * v[i] * v[i];
+  e.dissipated_w += b.drag * v[i] * v[i];
+  if (b.lateral >= 0) {
+    e.stored_j += 0.5 * b.mass_kg * (v[b.lateral] * v[b.lateral] +
+                                     v[b.lateral + 1] * v[b.lateral + 1]);
+  }
+  if (b.tilt >= 0) {
+    e.stored_j += 0.5 * b.tilt_inertia * (v[b.tilt] * v[b.tilt] + v[b.tilt + 1] * v[b.tilt + 1]);
+  }
+}
+
+// elastic energy and damping dissipation of a shaft or coupling
+void AddShaftEnergy(const ShaftElement& s, const double* q, const double* v, EnergyRates& e) {
+  const double phi = q[s.from] - q[s.to] + s.preload_rad;
+  const double dphi = v[s.from] - v[s.to];
+  e.stored_j += 0.5 * s.k * phi * phi;
+  e.dissipated_w += s.c * dphi * dphi;
+}
+
 // power of the unbalance forces (prescribed rotating forces, counted as input): Σ F · v_lateral
 double UnbalancePower(const Model& model, const double* q, const double* v) {
   double p = 0.0;
@@ -416,24 +437,8 @@ EnergyRates EvalEnergy(const Model& model, double t, std::span<const double> x, 
   const double* q = x.data();
   const double* v = x.data() + nq;
   EnergyRates e;
-  for (const BodyElement& b : model.bodies) {
-    const int i = static_cast<int>(&b - model.bodies.data());
-    e.stored_j += 0.5 * b.inertia_kg_m2 * v[i] * v[i];
-    e.dissipated_w += b.drag * v[i] * v[i];
-    if (b.lateral >= 0) {
-      e.stored_j += 0.5 * b.mass_kg * (v[b.lateral] * v[b.lateral] +
-                                       v[b.lateral + 1] * v[b.lateral + 1]);
-    }
-    if (b.tilt >= 0) {
-      e.stored_j += 0.5 * b.tilt_inertia * (v[b.tilt] * v[b.tilt] + v[b.tilt + 1] * v[b.tilt + 1]);
-    }
-  }
-  for (const ShaftElement& s : model.shafts) {
-    const double phi = q[s.from] - q[s.to] + s.preload_rad;
-    const double dphi = v[s.from] - v[s.to];
-    e.stored_j += 0.5 * s.k * phi * phi;
-    e.dissipated_w += s.c * dphi * dphi;
-  }
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) AddBodyEnergy(model.bodies[i], i, v, e);
+  for (const ShaftElement& s : model.shafts) AddShaftEnergy(s, q, v, e);
   std::fill(ws.pair_force.begin(), ws.pair_force.end(), 0.0);
   for (const MeshElement& m : model.meshes) {
     const MeshTotals r = EvalMesh(m, model, q, v, nullptr, nullptr);
@@ -471,22 +476,11 @@ void EvalOutputs(const Model& model, double t, std::span<const double> x, Worksp
     const BodyElement& b = model.bodies[i];
     out[k++] = v[i];
     out[k++] = q[i];
-    e.stored_j += 0.5 * b.inertia_kg_m2 * v[i] * v[i];
-    e.dissipated_w += b.drag * v[i] * v[i];
-    if (b.lateral >= 0) {
-      e.stored_j += 0.5 * b.mass_kg * (v[b.lateral] * v[b.lateral] +
-                                       v[b.lateral + 1] * v[b.lateral + 1]);
-    }
-    if (b.tilt >= 0) {
-      e.stored_j += 0.5 * b.tilt_inertia * (v[b.tilt] * v[b.tilt] + v[b.tilt + 1] * v[b.tilt + 1]);
-    }
+    AddBodyEnergy(b, i, v, e);
   }
   for (const ShaftElement& s : model.shafts) {
-    const double phi = q[s.from] - q[s.to] + s.preload_rad;
-    const double dphi = v[s.from] - v[s.to];
-    out[k++] = s.k * phi + s.c * dphi;
-    e.stored_j += 0.5 * s.k * phi * phi;
-    e.dissipated_w += s.c * dphi * dphi;
+    out[k++] = s.k * (q[s.from] - q[s.to] + s.preload_rad) + s.c * (v[s.from] - v[s.to]);
+    AddShaftEnergy(s, q, v, e);
   }
   int slot0 = 0;
   for (std::size_t i = 0; i < model.meshes.size(); ++i) {
