@@ -41,7 +41,8 @@
 ///   pair's deviation from MeshPerturbation (positive = material missing, less compression).
 ///   Back-flank contact when δ − e_jm < −j_bt (j_bt the backlash along the line of action).
 ///   Runout e of a gear (phase φ): e_jm gains e sin(θ + φ), and the start of contact s_A moves
-///   by Δa / sin α_w with Δa = e cos(θ + φ − α_w) (θ the gear's own angle; both gears' terms add).
+///   by Δa / sin α_w with Δa = e cos(θ + φ − α_w) (θ the gear's own angle; both gears' terms add),
+///   and j_bt by 2 Δa sin α_w (kept >= 0).
 ///   Mass unbalance U (phase φ_u) of a gear: the force U ω² (cos(θ + φ_u), sin(θ + φ_u)) on
 ///   its body's (x, y).
 ///

@@ -114,11 +114,15 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
   // runout changes the centre distance by Δa; the mating tip, where contact starts, moves by
   // Δa / sin α_w along the LOA (T1T2 = √(a² − (rb1 + rb2)²), ∂T1T2/∂a = 1/sin α_w). A path
   // lengthened at its start (Δa < 0) lets the next pair in early: slot −1, stiffness c(s_A).
-  double s_start = m.s_a;
+  // The backlash along the LOA grows by 2 Δa sin α_w (both flanks open by Δa sin α_w), kept
+  // >= 0: the runout does not jam the mesh in this model.
+  double s_start = m.s_a, backlash = m.backlash_loa_m;
   if (m.ecc_p != 0.0 || m.ecc_w != 0.0) {
     const double da = m.ecc_p * std::cos(th1 + m.ecc_p_phase - m.alpha_w) +
                       m.ecc_w * std::cos(th2 + m.ecc_w_phase - m.alpha_w);
-    s_start = m.s_a + da * m.inv_sin_alpha_w;
+    // (a constant-stiffness mesh has one pair always in contact: no window to move)
+    if (m.constant_k <= 0.0) s_start = m.s_a + da * m.inv_sin_alpha_w;
+    backlash = std::max(m.backlash_loa_m + 2.0 * da / m.inv_sin_alpha_w, 0.0);
   }
 
   // damping, eq. (2): k_z(v) floored at 0.1; c = 2 k_z sqrt(k̄ m_e), shared in proportion to
@@ -177,8 +181,8 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
       if (d > 0.0) {
         del = d;
         fp = std::max(k * d + c_per_k * k * ddelta, 0.0);
-      } else if (d < -m.backlash_loa_m) {
-        del = d + m.backlash_loa_m;
+      } else if (d < -backlash) {
+        del = d + backlash;
         fp = std::min(k * del + c_per_k * k * ddelta, 0.0);
       }
       if (fp == 0.0 && del == 0.0) continue;

@@ -27,7 +27,8 @@ struct ToothDeviations {
   /// Runout e of the gear centre, a vector of length e turning with the gear: its component
   /// along the LOA, e sin(θ + φ), enters as a deviation; the centre-distance change it causes,
   /// Δa = e cos(θ + φ − α_w), moves the start of contact (the mating tip) by Δa / sin α_w along
-  /// the LOA, so the contact ratio and the double-contact share vary once per revolution.
+  /// the LOA, so the contact ratio and the double-contact share vary once per revolution, and
+  /// widens the backlash along the LOA by 2 Δa sin α_w.
   double eccentricity_m{0.0};           ///< e [m].
   double eccentricity_phase_rad{0.0};   ///< φ [rad].
   /// Mass unbalance U = m r [kg m]: the rotating force U ω² (cos(θ + φ_u), sin(θ + φ_u)) on the

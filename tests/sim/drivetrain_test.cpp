@@ -187,6 +187,34 @@ TEST(DrivetrainTest, Rk4BeyondItsStabilityLimitFailsWithTimeAndAdvice) {
               ::testing::ThrowsMessage<InvalidInput>(HasSubstr("substeps = -1: must be >= 0")));
 }
 
+// Runout opens both flanks by Δa sin α_w: the back-flank contact threshold moves from −j to
+// −(j + 2 Δa sin α_w), Δa = e cos(θ1 + φ − α_w). At Δa = +e a deflection d = −(j + e sin α_w)
+// is free; at Δa = −e, d = −(j − e sin α_w) presses the back flanks by e sin α_w.
+TEST(DrivetrainTest, RunoutModulatesTheBacklash) {
+  const double k = 2.0e8, e = 20e-6;
+  const GearboxSpec g = TwoGearBox(k, 20.0, 0.0);
+  MeshPerturbation p;
+  p.pinion.eccentricity_m = e;
+  const Model model = Assemble(g, g.rigs[0], {p}, "rigs[0]");
+  const MeshElement& m = model.meshes[0];
+  const double j = m.backlash_loa_m, sa = std::sin(m.alpha_w);
+  ASSERT_GT(j, 10e-6);
+  auto force_at = [&](double theta1, double d) {
+    std::vector<double> x(model.num_states(), 0.0);
+    x[m.pinion] = theta1;
+    const double delta = d + e * std::sin(theta1);  // d = δ − e sin(θ1 + φ)
+    x[m.wheel] = (delta - m.rb1 * theta1) / m.rb2;
+    return Channel(model, x, "mesh.force");
+  };
+  EXPECT_EQ(force_at(m.alpha_w, -(j + e * sa)), 0.0);
+  EXPECT_NEAR(force_at(m.alpha_w + std::numbers::pi, -(j - e * sa)), -k * e * sa, 1e-6 * k * e * sa);
+  // and healthy, the same deflections: back-flank contact in the first case, none in the second
+  const Model healthy = Assemble(g, g.rigs[0], {}, "rigs[0]");
+  std::vector<double> x(healthy.num_states(), 0.0);
+  x[m.wheel] = -(j + e * sa) / m.rb2;
+  EXPECT_LT(Channel(healthy, x, "mesh.force"), 0.0);
+}
+
 // ---- validation messages ----
 
 TEST(DrivetrainTest, RejectsUnbalanceOnABodyWithoutBearings) {
