@@ -130,14 +130,14 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
   const double vp = std::abs(w1) * m.rw1;
   const double* a = m.damping_poly;
   const double kz = std::max(a[0] + vp * (a[1] + vp * (a[2] + vp * a[3])), 0.1);
-  const double c_per_k = 2.0 * kz * std::sqrt(m.k_mean * m.m_e) / m.k_mean;
+  const double c_per_k = kz * m.damping_per_kz;
 
   double fn = 0.0, fy = 0.0, t1 = 0.0, t2 = 0.0;
   const double roll = m.rb1 * th1;
   const int nslices = static_cast<int>(m.slices.size());
   for (int j = 0; j < nslices; ++j) {
     const double arg = roll - m.slices[j].offset_m;
-    const double cyc = std::floor(arg / m.pbt);
+    const double cyc = std::floor(arg * m.inv_pbt);
     // bounded even for a diverged (huge) angle: the pair loop below ends, no index overflows
     const double phase = std::clamp(arg - cyc * m.pbt, 0.0, m.pbt);
     const long n = std::abs(cyc) < 1e15 ? static_cast<long>(cyc) : 0;
@@ -152,7 +152,7 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
       double k = m.constant_k > 0.0 ? m.constant_k
                                     : m.proj * m.curve.Eval(std::max(s, m.s_a)) * m.slices[j].width_m;
       k *= m.scale_p[ip] * m.scale_w[iw];
-      const double u = (2.0 * s - m.s_a - m.s_e) / (m.s_e - m.s_a);
+      const double u = (2.0 * s - m.s_a - m.s_e) * m.inv_path;
       double e = m.dev_p[ip] + m.dev_w[iw] + 0.5 * u * (m.prof_p[ip] - m.prof_w[iw]) +
                  (yf - 0.5) * (m.lead_p[ip] + m.lead_w[iw]) + ecc;
       if (m.has_flank) {
@@ -191,7 +191,7 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
       r.stiffness += k;
       // friction μ|F| against the sliding velocity v_g = v1y − v2y (sign change at C)
       const double vslide = (s * w1 + vy1) - ((s - m.t1t2) * w2 + vy2);
-      const double fr = -m.mu * std::abs(fp) * SmoothSign(vslide / kSlideSmoothingMS);
+      const double fr = -m.mu * std::abs(fp) * SmoothSign(vslide * (1.0 / kSlideSmoothingMS));
       r.dissipated -= fr * vslide;
       fn += fp;
       fy += fr;
@@ -216,7 +216,7 @@ MeshTotals EvalMesh(const MeshElement& m, const Model& model, const double* q, c
   // churning, eq. (3), on the wheel: P = C v^p, T = −C r_w^p |ω|^(p−1) tanh(ω/ω_ε)
   if (m.churn_coeff > 0.0) {
     const double tc = m.churn_coeff * std::pow(m.rw2, m.churn_p) *
-                      std::pow(std::abs(w2), m.churn_p - 1.0) * SmoothSign(w2 / kSignSmoothingRadS);
+                      std::pow(std::abs(w2), m.churn_p - 1.0) * SmoothSign(w2 * (1.0 / kSignSmoothingRadS));
     if (f != nullptr) f[m.wheel] -= sg * tc;
     r.dissipated += tc * w2;
   }
@@ -258,7 +258,7 @@ BearingTotals EvalBearing(const BearingElement& b, const double* q, const double
     r.potential = r.radial_n * dr * b.energy_factor;
   }
   // friction torque, eq. (7): M = 0.5 μ P d_m
-  const double tf = 0.5 * b.mu * r.radial_n * b.d_m * SmoothSign(w / kSignSmoothingRadS);
+  const double tf = 0.5 * b.mu * r.radial_n * b.d_m * SmoothSign(w * (1.0 / kSignSmoothingRadS));
   r.dissipated = b.c * (vx * vx + vy * vy) + tf * w;
   if (f != nullptr) {
     f[b.lateral] += fx;
@@ -367,7 +367,7 @@ void AccumulateForces(const Model& model, double t, const double* q, const doubl
   if (model.motor.body >= 0) f[model.motor.body] += MotorTorque(model.motor, t, v[model.motor.body]);
   if (model.load.body >= 0) {
     const double w = v[model.load.body];
-    f[model.load.body] -= LoadTorque(model.load.spec, w) * SmoothSign(w / kSignSmoothingRadS);
+    f[model.load.body] -= LoadTorque(model.load.spec, w) * SmoothSign(w * (1.0 / kSignSmoothingRadS));
   }
 }
 
@@ -460,7 +460,7 @@ EnergyRates EvalEnergy(const Model& model, double t, std::span<const double> x, 
   e.input_w += UnbalancePower(model, q, v);
   if (model.load.body >= 0) {
     const double w = v[model.load.body];
-    e.dissipated_w += LoadTorque(model.load.spec, w) * SmoothSign(w / kSignSmoothingRadS) * w;
+    e.dissipated_w += LoadTorque(model.load.spec, w) * SmoothSign(w * (1.0 / kSignSmoothingRadS)) * w;
   }
   return e;
 }
@@ -519,7 +519,7 @@ void EvalOutputs(const Model& model, double t, std::span<const double> x, Worksp
   e.input_w += UnbalancePower(model, q, v);
   if (model.load.body >= 0) {
     const double w = v[model.load.body];
-    const double tl = LoadTorque(model.load.spec, w) * SmoothSign(w / kSignSmoothingRadS);
+    const double tl = LoadTorque(model.load.spec, w) * SmoothSign(w * (1.0 / kSignSmoothingRadS));
     out[k++] = tl;
     e.dissipated_w += tl * w;
   }
@@ -825,6 +825,9 @@ Model Assemble(const GearboxSpec& gearbox, const RigSpec& rig,
       be.unbalance_kg_m = gear->unbalance_kg_m;
       be.unbalance_phase_rad = gear->unbalance_phase_rad;
     }
+    m.inv_pbt = 1.0 / m.pbt;
+    m.inv_path = 1.0 / (m.s_e - m.s_a);
+    m.damping_per_kz = 2.0 * std::sqrt(m.k_mean * m.m_e) / m.k_mean;
     for (const auto& w : g.warnings) model.warnings.push_back(m.name + ": " + w);
     model.meshes.push_back(std::move(m));
   }

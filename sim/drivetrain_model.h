@@ -76,6 +76,8 @@ struct MeshElement {
       loss_w;   ///< Per tooth, filled (zeros / ones) from MeshPerturbation.
   double ecc_p{}, ecc_p_phase{}, ecc_w{}, ecc_w_phase{};
   double alpha_w{}, inv_sin_alpha_w{};   ///< Working transverse pressure angle α_w, 1/sin α_w.
+  double inv_pbt{}, inv_path{};           ///< 1/p_bt, 1/(s_E − s_A) [1/m].
+  double damping_per_kz{};                ///< 2 √(k̄ m_e)/k̄: c/k per unit k_z of eq. (2) [s].
   /// Flank tables (sim/flank_table.h) resampled per slice: a tooth's table starts at offset
   /// flank_p[t] / flank_w[t] (−1 = none) in flank_dev / flank_contact, slice j at
   /// + j·flank_points; all empty and has_flank false when no tooth has a table.
