@@ -335,6 +335,12 @@ Record Simulate(const Model& model, const SimulateOptions& o) {
   Record rec;
   rec.start_time_s = t_first;
   rec.warnings = model.warnings;
+  if (rk && o.substeps == 0 && substeps > 20) {
+    rec.warnings.push_back(StrCat("rk4: the stability bound asks for ", substeps,
+                                  " steps per output sample (a stiff element: a light body on a "
+                                  "stiff spring, a steep motor curve or strong friction); "
+                                  "integrator adams may be faster"));
+  }
   const std::size_t nch = model.channels.size();
   for (const ChannelInfo& c : model.channels) rec.channels.push_back({c.name, c.unit, o.sample_rate_hz, {}});
 

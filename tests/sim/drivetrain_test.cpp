@@ -182,6 +182,17 @@ TEST(DrivetrainTest, Rk4BeyondItsStabilityLimitFailsWithTimeAndAdvice) {
     EXPECT_THAT(e.what(), HasSubstr("the state became non-finite at t = "));
     EXPECT_THAT(e.what(), HasSubstr("raise substeps or use integrator adams"));
   }
+  // a grid much coarser than the mesh mode: many automatic substeps, and a warning saying so
+  SimulateOptions coarse;
+  coarse.integrator = Integrator::kRk4;
+  coarse.sample_rate_hz = w / (0.5 * 39.5);  // ω/(0.5 f_s) = 39.5: 40 substeps
+  coarse.settle_s = 0.0;
+  coarse.duration_s = 20.0 / coarse.sample_rate_hz;
+  coarse.initial_state.assign(model.num_states(), 0.0);
+  const Record rc = Simulate(model, coarse);
+  EXPECT_EQ(rc.stats.substeps, 40);
+  ASSERT_FALSE(rc.warnings.empty());
+  EXPECT_THAT(rc.warnings.back(), HasSubstr("rk4: the stability bound asks for 40 steps per output"));
   o.substeps = -1;
   EXPECT_THAT([&] { Simulate(model, o); },
               ::testing::ThrowsMessage<InvalidInput>(HasSubstr("substeps = -1: must be >= 0")));
