@@ -248,14 +248,21 @@ TEST(DrivetrainTest, RejectsNegativeInertia) {
   ExpectRejected(g, "rigs[0].bodies[1].inertia_kg_m2 = -1 [kg m2]: must be > 0");
 }
 
+// a ball bearing on the pinion of TwoGearBox
+BearingSpec PinionBearing(const std::string& name) {
+  BearingSpec b;
+  b.name = name;
+  b.body = "pinion";
+  b.rolling_elements = 9;
+  b.rolling_element_diameter_m = 0.009;
+  return b;
+}
+
 TEST(DrivetrainTest, RejectsBearingWithoutRollingElements) {
   GearboxSpec g = TwoGearBox(0.0, 20.0, 40.0);
   g.rigs[0].bodies[0].mass_kg = 1.0;
-  BearingSpec b;
-  b.name = "A";
-  b.body = "pinion";
+  BearingSpec b = PinionBearing("A");
   b.rolling_elements = 0;
-  b.rolling_element_diameter_m = 0.009;
   g.rigs[0].bearings = {b};
   ExpectRejected(g, "rigs[0].bearings[0].rolling_elements = 0: a bearing needs at least 3 "
                     "rolling elements");
@@ -265,14 +272,8 @@ TEST(DrivetrainTest, RejectsTiltWithoutTwoBearingPositions) {
   GearboxSpec g = TwoGearBox(0.0, 20.0, 40.0);
   g.rigs[0].bodies[0].mass_kg = 1.0;
   g.rigs[0].bodies[0].tilt_inertia_kg_m2 = 1e-3;
-  BearingSpec b;
-  b.name = "A";
-  b.body = "pinion";
-  b.rolling_elements = 9;
-  b.rolling_element_diameter_m = 0.009;
-  b.axial_position_m = 0.02;
-  g.rigs[0].bearings = {b, b};
-  g.rigs[0].bearings[1].name = "B";
+  g.rigs[0].bearings = {PinionBearing("A"), PinionBearing("B")};
+  for (BearingSpec& b : g.rigs[0].bearings) b.axial_position_m = 0.02;
   ExpectRejected(g, "rigs[0].bodies[0].tilt_inertia_kg_m2 = 0.001 [kg m2]: a tilting body needs "
                     "bearings at two or more axial positions");
   g.rigs[0].bodies[0].tilt_inertia_kg_m2 = -1.0;
